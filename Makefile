@@ -1,0 +1,31 @@
+# Lockstep: the two commands of the README.
+#   make demo   installs what is missing, builds, renders the desk fan on GL and Vulkan, compares
+#   make test   installs what is missing, builds, runs every test with ctest
+BUILD ?= build
+JOBS ?= 2
+export XDG_RUNTIME_DIR ?= $(CURDIR)/$(BUILD)/xdg-runtime
+
+.PHONY: demo test build deps bench clean
+
+deps:
+	@./scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+build: deps $(BUILD)/CMakeCache.txt
+	@mkdir -p $(XDG_RUNTIME_DIR) && chmod 700 $(XDG_RUNTIME_DIR)
+	cmake --build $(BUILD) -j$(JOBS)
+
+demo: build
+	$(BUILD)/app/lockstep render --out out/demo
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 300
+
+bench: build
+	LP_NUM_THREADS=$${LP_NUM_THREADS:-2} $(BUILD)/bench/lockstep_bench --benchmark_repetitions=15 \
+	  --benchmark_report_aggregates_only=true --benchmark_min_time=0.05
+
+clean:
+	rm -rf $(BUILD) out

@@ -1,0 +1,139 @@
+// app/cmd_render.cpp — `lockstep render`: one frame of a scene on GL, Vulkan or both, compared.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "app/commands.h"
+#include "backend_gl/gl_backend.h"
+#include "backend_vk/vk_backend.h"
+#include "core/demo.h"
+#include "core/image.h"
+#include "core/scene.h"
+
+namespace lockstep::app {
+
+namespace {
+
+struct RenderArgs {
+    std::string backend = "both";
+    std::string size = "512x512";
+    double time = 1.0;
+    std::string out = "out";
+    std::string glDriver = "osmesa";
+    std::vector<std::string> controls;  // name=value
+    bool validation = false;
+};
+
+bool parseSize(const std::string& s, int& w, int& h) {
+    int n = 0;
+    if (std::sscanf(s.c_str(), "%dx%d%n", &w, &h, &n) != 2 || n != int(s.size())) return false;
+    return w > 0 && h > 0 && w <= 8192 && h <= 8192;
+}
+
+int fail(int code, const std::string& msg) {
+    std::fprintf(stderr, "lockstep render: %s\n", msg.c_str());
+    return code;
+}
+
+int run(const RenderArgs& a) {
+    int w = 0, h = 0;
+    if (!parseSize(a.size, w, h)) return fail(kBadInput, "--size '" + a.size + "': expected WxH with 1..8192, e.g. 512x512");
+    const bool wantGl = a.backend == "gl" || a.backend == "both";
+    const bool wantVk = a.backend == "vk" || a.backend == "both";
+    if (!wantGl && !wantVk) return fail(kBadInput, "--backend '" + a.backend + "': expected gl, vk or both");
+    backend_gl::GlDriver driver;
+    if (!backend_gl::parseGlDriver(a.glDriver, driver))
+        return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
+
+    core::Scene scene = core::deskFan();
+    core::ControlValues values;
+    for (const std::string& kv : a.controls) {
+        const auto eq = kv.find('=');
+        const std::string name = kv.substr(0, eq);
+        const core::Control* c = nullptr;
+        for (const auto& ctl : scene.controls) if (ctl.name == name) c = &ctl;
+        if (eq == std::string::npos || !c) {
+            std::string names;
+            for (const auto& ctl : scene.controls) names += (names.empty() ? "" : ", ") + ctl.name;
+            return fail(kBadInput, "--control '" + kv + "': expected NAME=VALUE with NAME one of " + names);
+        }
+        try {
+            std::size_t used = 0;
+            const double v = std::stod(kv.substr(eq + 1), &used);
+            if (used != kv.size() - eq - 1) throw std::invalid_argument("trailing");
+            values[name] = v;
+        } catch (const std::exception&) {
+            return fail(kBadInput, "--control '" + kv + "': value is not a number");
+        }
+    }
+    const core::Frame frame = core::evaluate(scene, a.time, values, w, h);
+
+    std::error_code ec;
+    std::filesystem::create_directories(a.out, ec);
+    if (ec) return fail(kBadInput, "--out '" + a.out + "': cannot create folder (" + ec.message() + ")");
+    const std::string dir = a.out + "/";
+
+    std::printf("scene  %s, t = %.3f s, %dx%d, %zu draws\n", scene.name.c_str(), a.time, w, h, frame.draws.size());
+    core::Image gl, vk;
+    if (wantGl) {
+        std::unique_ptr<backend_gl::GlBackend> b;
+        core::Status s = backend_gl::createGlBackend(driver, b);
+        if (s) s = b->render(frame, gl);
+        if (!s) return fail(kFailure, "GL backend: " + s.message());
+        const auto dev = b->device();
+        std::printf("gl     %s | %s | %s\n", dev.driver.c_str(), dev.renderer.c_str(), dev.api.c_str());
+        if (!(s = core::writeColorPng(gl, dir + "gl.png")) || !(s = core::writeDepthPng(gl, dir + "gl-depth.png")))
+            return fail(kFailure, s.message());
+    }
+    if (wantVk) {
+        std::unique_ptr<backend_vk::VkBackend> b;
+        backend_vk::VkOptions opt;
+        opt.validation = a.validation;
+        core::Status s = backend_vk::createVkBackend(opt, b);
+        if (s) s = b->render(frame, vk);
+        if (!s) return fail(kFailure, "Vulkan backend: " + s.message());
+        const auto dev = b->device();
+        std::printf("vk     %s | %s | %s\n", dev.driver.c_str(), dev.renderer.c_str(), dev.api.c_str());
+        if (a.validation && b->validationMessageCount() > 0) {
+            for (const auto& m : b->validationMessages()) std::fprintf(stderr, "validation: %s\n", m.c_str());
+            return fail(kFailure, std::to_string(b->validationMessageCount()) + " validation messages");
+        }
+        if (!(s = core::writeColorPng(vk, dir + "vk.png")) || !(s = core::writeDepthPng(vk, dir + "vk-depth.png")))
+            return fail(kFailure, s.message());
+    }
+    if (!(wantGl && wantVk)) {
+        std::printf("wrote  %s%s.png\n", dir.c_str(), wantGl ? "gl" : "vk");
+        return kOk;
+    }
+    // The demo's stated tolerance: at most 1 LSB in at most 0.01 % of the pixels. Measured on the
+    // desk fan: 0-5 of 262,144 pixels at 512x512 differ by 1 LSB in one channel (rare vertex-lighting
+    // rounding differences, see docs/agreement.md); depth is held exact.
+    core::Tolerance tol;
+    tol.channelLsb = 1;
+    tol.pixelBudget = std::size_t(w) * std::size_t(h) / 10000;
+    const core::Comparison cmp = core::compare(gl, vk, tol);
+    core::Status s = core::writeDiffPng(gl, vk, dir + "diff.png");
+    if (s) s = core::writeErrorMaskPng(gl, vk, tol, dir + "mask.png");
+    if (!s) return fail(kFailure, s.message());
+    std::printf("wrote  %sgl.png vk.png diff.png mask.png gl-depth.png vk-depth.png\n", dir.c_str());
+    std::printf("compare (%s)\n%s\n", tol.describe().c_str(), cmp.summary().c_str());
+    return cmp.pass() ? kOk : kMismatch;
+}
+
+}  // namespace
+
+void addRender(CLI::App& app, int& result) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand("render", "Render the demo scene (the manual's desk fan) on GL and/or Vulkan and compare");
+    cmd->add_option("--backend", args->backend, "gl, vk or both")->capture_default_str();
+    cmd->add_option("--size", args->size, "target size WxH")->capture_default_str();
+    cmd->add_option("--time", args->time, "animation time in seconds")->capture_default_str();
+    cmd->add_option("--out", args->out, "folder for gl.png, vk.png, diff.png, mask.png and depth images")->capture_default_str();
+    cmd->add_option("--gl-driver", args->glDriver, "osmesa (llvmpipe), softpipe, egl (llvmpipe) or zink")->capture_default_str();
+    cmd->add_option("--control", args->controls, "set a control, NAME=VALUE (repeatable): speed, sweep, tilt");
+    cmd->add_flag("--validation", args->validation, "enable the Vulkan validation layers; any message fails");
+    cmd->callback([args, &result] { result = run(*args); });
+}
+
+}  // namespace lockstep::app

@@ -1,0 +1,12 @@
+// app/commands.h — the `lockstep` subcommands. Exit codes: 0 done, 1 buffers disagree, 2 bad usage/input.
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace lockstep::app {
+
+enum Exit { kOk = 0, kMismatch = 1, kBadInput = 2, kFailure = 3 };
+
+// Each registers its subcommand; the callback stores the exit code in `result`.
+void addRender(CLI::App& app, int& result);
+
+}  // namespace lockstep::app

@@ -1,0 +1,288 @@
+// backend_gl/gl_context.cpp — OSMesa and EGL surfaceless contexts, loaded with dlopen.
+#include "backend_gl/gl_context.h"
+
+#include <dlfcn.h>
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/osmesa.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace lockstep::backend_gl {
+namespace {
+
+using core::Status;
+
+enum class Kind { OSMesa, Egl };
+
+Kind kindOf(GlDriver d) { return d == GlDriver::OSMesa || d == GlDriver::Softpipe ? Kind::OSMesa : Kind::Egl; }
+
+// The one-per-process record of what has been loaded.
+struct Loaded {
+    bool loaded = false;
+    GlDriver driver = GlDriver::OSMesa;
+    void* gl = nullptr;   // libOSMesa.so.8 or libEGL.so.1
+    void* glu = nullptr;  // libGLU.so.1
+};
+
+std::mutex& loadedMutex() {
+    static std::mutex m;
+    return m;
+}
+Loaded& loadedRecord() {
+    static Loaded l;
+    return l;
+}
+
+std::string dlerr() {
+    const char* e = dlerror();
+    return e ? e : "unknown dlopen error";
+}
+
+bool isLoaded(const char* lib) {
+    void* h = dlopen(lib, RTLD_NOW | RTLD_NOLOAD);
+    if (h) dlclose(h);  // drops only the reference RTLD_NOLOAD just took
+    return h != nullptr;
+}
+
+Status conflict(GlDriver want, GlDriver have) {
+    std::string why;
+    if (kindOf(want) != kindOf(have))
+        why = "libGLU.so.1's gl* references are bound to " +
+              std::string(kindOf(have) == Kind::OSMesa ? "libOSMesa.so.8" : "glvnd's libOpenGL.so.0 (EGL)") +
+              ", and OSMesa and glvnd cannot both serve GL calls in one process";
+    else if (kindOf(want) == Kind::OSMesa)
+        why = "OSMesa reads GALLIUM_DRIVER once, when it creates its screen";
+    else
+        why = "Mesa's EGL chooses its driver (MESA_LOADER_DRIVER_OVERRIDE) once, when the display is initialised";
+    return Status::error(std::string("backend_gl: cannot create a '") + glDriverName(want) + "' context: this process already loaded the '" +
+                         glDriverName(have) + "' GL driver; " + why + ". Use one GL driver per process.");
+}
+
+// Loads the driver's libraries once per process; fills `out` with the handles.
+Status loadLibraries(GlDriver driver, Loaded& out) {
+    std::lock_guard<std::mutex> lock(loadedMutex());
+    Loaded& rec = loadedRecord();
+    if (rec.loaded) {
+        if (rec.driver != driver) return conflict(driver, rec.driver);
+        out = rec;
+        return {};
+    }
+    const char* name = glDriverName(driver);
+    if (kindOf(driver) == Kind::OSMesa) {
+        if (isLoaded("libGLU.so.1") || isLoaded("libOpenGL.so.0") || isLoaded("libGL.so.1"))
+            return Status::error(std::string("backend_gl: cannot create an '") + name +
+                                 "' context: libGLU/libOpenGL/libGL is already loaded in this process (linked or opened by "
+                                 "someone else), so GLU would not call OSMesa. Do not link GL libraries with lockstep_gl.");
+        if (driver == GlDriver::Softpipe) setenv("GALLIUM_DRIVER", "softpipe", 1);
+        dlerror();
+        void* gl = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_GLOBAL);
+        if (!gl) return Status::error(std::string("backend_gl: ") + name + ": dlopen(libOSMesa.so.8) failed: " + dlerr());
+        rec.loaded = true;  // OSMesa is in the process now, whatever happens next
+        rec.driver = driver;
+        rec.gl = gl;
+    } else {
+        if (isLoaded("libOSMesa.so.8"))
+            return Status::error(std::string("backend_gl: cannot create an '") + name +
+                                 "' context: libOSMesa.so.8 is already loaded in this process and exports the gl* symbols GLU would bind to.");
+        if (driver == GlDriver::Zink) {
+            setenv("MESA_LOADER_DRIVER_OVERRIDE", "zink", 1);
+            setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+        }
+        dlerror();
+        void* gl = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
+        if (!gl) return Status::error(std::string("backend_gl: ") + name + ": dlopen(libEGL.so.1) failed: " + dlerr());
+        rec.loaded = true;
+        rec.driver = driver;
+        rec.gl = gl;
+    }
+    dlerror();
+    rec.glu = dlopen("libGLU.so.1", RTLD_NOW | RTLD_LOCAL);
+    if (!rec.glu) return Status::error(std::string("backend_gl: ") + name + ": dlopen(libGLU.so.1) failed: " + dlerr());
+    out = rec;
+    return {};
+}
+
+template <class F>
+Status sym(void* lib, const char* libName, const char* name, F& f) {
+    f = reinterpret_cast<F>(dlsym(lib, name));
+    if (!f) return Status::error(std::string("backend_gl: ") + name + " not found in " + libName);
+    return {};
+}
+
+bool hasWord(const char* list, const char* word) {
+    if (!list) return false;
+    const std::size_t n = std::strlen(word);
+    for (const char* p = list; (p = std::strstr(p, word)); p += n)
+        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
+    return false;
+}
+
+// --- OSMesa -------------------------------------------------------------------------------------
+
+class OsMesaContext final : public GlContext {
+public:
+    Status init(const Loaded& libs) {
+        glu_ = libs.glu;
+        LOCKSTEP_TRY(sym(libs.gl, "libOSMesa.so.8", "OSMesaCreateContextExt", create_));
+        LOCKSTEP_TRY(sym(libs.gl, "libOSMesa.so.8", "OSMesaMakeCurrent", makeCurrent_));
+        LOCKSTEP_TRY(sym(libs.gl, "libOSMesa.so.8", "OSMesaGetCurrentContext", current_));
+        LOCKSTEP_TRY(sym(libs.gl, "libOSMesa.so.8", "OSMesaDestroyContext", destroy_));
+        LOCKSTEP_TRY(sym(libs.gl, "libOSMesa.so.8", "OSMesaGetProcAddress", getProc_));
+        lib_ = libs.gl;
+        ctx_ = create_(OSMESA_RGBA, 24, 8, 0, nullptr);
+        if (!ctx_) return Status::error("backend_gl: OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL) failed");
+        dummy_.assign(std::size_t(kDummy) * kDummy * 4, 0);
+        return makeCurrent();
+    }
+    ~OsMesaContext() override {
+        if (ctx_) destroy_(ctx_);
+    }
+    Status makeCurrent() override {
+        if (current_() == ctx_) return {};
+        if (!makeCurrent_(ctx_, dummy_.data(), GL_UNSIGNED_BYTE, kDummy, kDummy))
+            return Status::error("backend_gl: OSMesaMakeCurrent failed");
+        return {};
+    }
+    void* proc(const char* name) const override {
+        void* p = reinterpret_cast<void*>(getProc_(name));
+        return p ? p : dlsym(lib_, name);
+    }
+    void* glu() const override { return glu_; }
+
+private:
+    static constexpr int kDummy = 16;  // OSMesa needs a buffer; images come from the FBO
+    decltype(&::OSMesaCreateContextExt) create_ = nullptr;
+    decltype(&::OSMesaMakeCurrent) makeCurrent_ = nullptr;
+    decltype(&::OSMesaGetCurrentContext) current_ = nullptr;
+    decltype(&::OSMesaDestroyContext) destroy_ = nullptr;
+    decltype(&::OSMesaGetProcAddress) getProc_ = nullptr;
+    void* lib_ = nullptr;
+    void* glu_ = nullptr;
+    OSMesaContext ctx_ = nullptr;
+    std::vector<unsigned char> dummy_;
+};
+
+// --- EGL surfaceless ------------------------------------------------------------------------------
+
+class EglContext final : public GlContext {
+public:
+    Status init(const Loaded& libs) {
+        glu_ = libs.glu;
+        const char* L = "libEGL.so.1";
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglGetProcAddress", getProc_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglGetError", getError_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglQueryString", queryString_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglGetDisplay", getDisplay_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglInitialize", initialize_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglBindAPI", bindApi_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglChooseConfig", chooseConfig_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglCreateContext", createContext_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglDestroyContext", destroyContext_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglMakeCurrent", makeCurrent_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglGetCurrentContext", currentContext_));
+
+        // Display: surfaceless platform when the client extension is there, else the default display.
+        const char* clientExt = queryString_(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+        std::string tried;
+        if (hasWord(clientExt, "EGL_MESA_platform_surfaceless")) {
+            auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(getProc_("eglGetPlatformDisplayEXT"));
+            if (getPlatformDisplay) {
+                dpy_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+                if (dpy_ != EGL_NO_DISPLAY && !initialize_(dpy_, &major_, &minor_)) {
+                    tried = "surfaceless display: eglInitialize failed (" + eglError() + "); ";
+                    dpy_ = EGL_NO_DISPLAY;
+                }
+            }
+        } else {
+            tried = "EGL_MESA_platform_surfaceless not offered; ";
+        }
+        if (dpy_ == EGL_NO_DISPLAY) {
+            dpy_ = getDisplay_(EGL_DEFAULT_DISPLAY);
+            if (dpy_ == EGL_NO_DISPLAY || !initialize_(dpy_, &major_, &minor_))
+                return Status::error("backend_gl: EGL: no display (" + tried + "EGL_DEFAULT_DISPLAY: " + eglError() + ")");
+        }
+        const char* ext = queryString_(dpy_, EGL_EXTENSIONS);
+        if (!hasWord(ext, "EGL_KHR_surfaceless_context"))
+            return Status::error("backend_gl: EGL: EGL_KHR_surfaceless_context is missing; cannot make a context current without a surface");
+        if (!bindApi_(EGL_OPENGL_API)) return Status::error("backend_gl: EGL: eglBindAPI(EGL_OPENGL_API) failed: " + eglError());
+
+        // The config matters only for a default framebuffer, which is never used.
+        const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+        EGLConfig config = EGL_NO_CONFIG_KHR;
+        EGLint count = 0;
+        if (!chooseConfig_(dpy_, configAttribs, &config, 1, &count) || count < 1) {
+            if (!hasWord(ext, "EGL_KHR_no_config_context"))
+                return Status::error("backend_gl: EGL: no config with EGL_OPENGL_BIT: " + eglError());
+            config = EGL_NO_CONFIG_KHR;
+        }
+        const bool createContext = (major_ > 1 || minor_ >= 5) || hasWord(ext, "EGL_KHR_create_context");
+        const EGLint compat[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+        const EGLint none[] = {EGL_NONE};
+        ctx_ = createContext_(dpy_, config, EGL_NO_CONTEXT, createContext ? compat : none);
+        if (ctx_ == EGL_NO_CONTEXT && createContext) ctx_ = createContext_(dpy_, config, EGL_NO_CONTEXT, none);
+        if (ctx_ == EGL_NO_CONTEXT) return Status::error("backend_gl: EGL: eglCreateContext (desktop GL, compatibility) failed: " + eglError());
+        return makeCurrent();
+    }
+    ~EglContext() override {
+        if (ctx_ != EGL_NO_CONTEXT) {
+            if (currentContext_() == ctx_) makeCurrent_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            destroyContext_(dpy_, ctx_);
+        }
+    }
+    Status makeCurrent() override {
+        if (currentContext_() == ctx_) return {};
+        if (!makeCurrent_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_))
+            return Status::error("backend_gl: EGL: eglMakeCurrent(EGL_NO_SURFACE) failed: " + eglError());
+        return {};
+    }
+    void* proc(const char* name) const override { return reinterpret_cast<void*>(getProc_(name)); }
+    void* glu() const override { return glu_; }
+
+private:
+    std::string eglError() const {
+        char b[32];
+        std::snprintf(b, sizeof b, "EGL error 0x%04X", unsigned(getError_()));
+        return b;
+    }
+    decltype(&::eglGetProcAddress) getProc_ = nullptr;
+    decltype(&::eglGetError) getError_ = nullptr;
+    decltype(&::eglQueryString) queryString_ = nullptr;
+    decltype(&::eglGetDisplay) getDisplay_ = nullptr;
+    decltype(&::eglInitialize) initialize_ = nullptr;
+    decltype(&::eglBindAPI) bindApi_ = nullptr;
+    decltype(&::eglChooseConfig) chooseConfig_ = nullptr;
+    decltype(&::eglCreateContext) createContext_ = nullptr;
+    decltype(&::eglDestroyContext) destroyContext_ = nullptr;
+    decltype(&::eglMakeCurrent) makeCurrent_ = nullptr;
+    decltype(&::eglGetCurrentContext) currentContext_ = nullptr;
+    void* glu_ = nullptr;
+    EGLDisplay dpy_ = EGL_NO_DISPLAY;
+    EGLContext ctx_ = EGL_NO_CONTEXT;
+    EGLint major_ = 0, minor_ = 0;
+};
+
+}  // namespace
+
+Status createGlContext(GlDriver driver, std::unique_ptr<GlContext>& out) {
+    Loaded libs;
+    LOCKSTEP_TRY(loadLibraries(driver, libs));
+    if (kindOf(driver) == Kind::OSMesa) {
+        auto ctx = std::make_unique<OsMesaContext>();
+        LOCKSTEP_TRY(ctx->init(libs));
+        out = std::move(ctx);
+    } else {
+        auto ctx = std::make_unique<EglContext>();
+        LOCKSTEP_TRY(ctx->init(libs));
+        out = std::move(ctx);
+    }
+    return {};
+}
+
+}  // namespace lockstep::backend_gl

@@ -1,0 +1,6 @@
+# backend_vk: Vulkan (lavapipe) backend with fixed-function emulation shaders.
+add_library(lockstep_vk STATIC vk_backend.cpp vk_topology.cpp vk_util.cpp)
+target_include_directories(lockstep_vk PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lockstep_vk PUBLIC lockstep_core lockstep_shaders Vulkan::Vulkan)
+# Vulkan structs are zero-initialised as {sType}; the rest of their fields are meant to be zero.
+target_compile_options(lockstep_vk PRIVATE -Wno-missing-field-initializers)

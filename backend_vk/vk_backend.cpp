@@ -1,0 +1,879 @@
+// backend_vk/vk_backend.cpp — linear Vulkan set-up in commented phases, per-frame recording, readback.
+#include "backend_vk/vk_backend.h"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <tuple>
+#include <unordered_map>
+
+#include <vulkan/vulkan.h>
+
+#include "backend_vk/vk_topology.h"
+#include "backend_vk/vk_util.h"
+#include "core/ff_lighting.h"
+#include "shaders/shaders.h"
+
+namespace lockstep::backend_vk {
+
+using core::Status;
+
+namespace {
+
+constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D24_UNORM_S8_UINT;
+
+struct Buffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;
+};
+
+struct MeshGpu {
+    Buffer positions, normals, colors;
+    std::map<std::pair<bool, bool>, std::pair<Buffer, PrimitiveList>> lists;  // (flat, indexedPath)
+};
+
+struct PipelineKey {
+    Topology topology;
+    core::CullMode cull;
+    core::FrontFace frontFace;
+    bool depthTest, depthMask;
+    core::CompareFunc depthFunc;
+    bool blend;
+    core::BlendFactor src, dst;
+    bool flat;
+    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, flat); }
+    bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
+};
+
+VkCompareOp compareOp(core::CompareFunc f) {
+    switch (f) {
+    case core::CompareFunc::Never: return VK_COMPARE_OP_NEVER;
+    case core::CompareFunc::Less: return VK_COMPARE_OP_LESS;
+    case core::CompareFunc::Equal: return VK_COMPARE_OP_EQUAL;
+    case core::CompareFunc::LessEqual: return VK_COMPARE_OP_LESS_OR_EQUAL;
+    case core::CompareFunc::Greater: return VK_COMPARE_OP_GREATER;
+    case core::CompareFunc::NotEqual: return VK_COMPARE_OP_NOT_EQUAL;
+    case core::CompareFunc::GreaterEqual: return VK_COMPARE_OP_GREATER_OR_EQUAL;
+    case core::CompareFunc::Always: return VK_COMPARE_OP_ALWAYS;
+    }
+    return VK_COMPARE_OP_ALWAYS;
+}
+
+VkBlendFactor blendFactor(core::BlendFactor f) {
+    switch (f) {
+    case core::BlendFactor::Zero: return VK_BLEND_FACTOR_ZERO;
+    case core::BlendFactor::One: return VK_BLEND_FACTOR_ONE;
+    case core::BlendFactor::SrcAlpha: return VK_BLEND_FACTOR_SRC_ALPHA;
+    case core::BlendFactor::OneMinusSrcAlpha: return VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    case core::BlendFactor::DstAlpha: return VK_BLEND_FACTOR_DST_ALPHA;
+    case core::BlendFactor::OneMinusDstAlpha: return VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA;
+    case core::BlendFactor::SrcColor: return VK_BLEND_FACTOR_SRC_COLOR;
+    case core::BlendFactor::OneMinusSrcColor: return VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR;
+    case core::BlendFactor::DstColor: return VK_BLEND_FACTOR_DST_COLOR;
+    case core::BlendFactor::OneMinusDstColor: return VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR;
+    }
+    return VK_BLEND_FACTOR_ONE;
+}
+
+VkPrimitiveTopology vkTopology(Topology t) {
+    switch (t) {
+    case Topology::PointList: return VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+    case Topology::LineList: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    case Topology::LineStrip: return VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
+    case Topology::TriangleList: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    case Topology::TriangleStrip: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+    case Topology::TriangleFan: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN;
+    }
+    return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+}
+
+VkCullModeFlags cullMode(core::CullMode c) {
+    switch (c) {
+    case core::CullMode::None: return VK_CULL_MODE_NONE;
+    case core::CullMode::Front: return VK_CULL_MODE_FRONT_BIT;
+    case core::CullMode::Back: return VK_CULL_MODE_BACK_BIT;
+    case core::CullMode::FrontAndBack: return VK_CULL_MODE_FRONT_AND_BACK;
+    }
+    return VK_CULL_MODE_NONE;
+}
+
+bool hasExtension(const std::vector<VkExtensionProperties>& list, const char* name) {
+    for (const auto& e : list)
+        if (std::strcmp(e.extensionName, name) == 0) return true;
+    return false;
+}
+
+}  // namespace
+
+struct VkBackend::Impl {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties props{};
+    VkPhysicalDeviceMemoryProperties memProps{};
+    std::string driverName, driverInfo;
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;
+    VkQueue queue = VK_NULL_HANDLE;
+    VkCommandPool commandPool = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+    VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
+    VkDescriptorSet descriptorSet = VK_NULL_HANDLE;
+    VkShaderModule vert = VK_NULL_HANDLE, frag = VK_NULL_HANDLE;
+    int positionForm = 0;  // ff.vert specialisation constant 0
+
+    // target, recreated on size change
+    int width = 0, height = 0;
+    VkImage colorImage = VK_NULL_HANDLE, depthImage = VK_NULL_HANDLE;
+    VkDeviceMemory colorMemory = VK_NULL_HANDLE, depthMemory = VK_NULL_HANDLE;
+    VkImageView colorView = VK_NULL_HANDLE, depthView = VK_NULL_HANDLE;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    Buffer colorReadback, depthReadback;
+    bool haveFrame = false;
+
+    Buffer uniforms;  // per-draw FFUniforms at aligned offsets
+    VkDeviceSize uniformStride = 0;
+
+    std::unordered_map<core::MeshId, MeshGpu> meshes;
+    std::map<PipelineKey, VkPipeline> pipelines;
+
+    std::vector<std::string> messages;
+    core::Trace* trace = nullptr;
+
+    void log(const std::string& line) { if (trace) trace->add(line); }
+
+    ~Impl() { destroy(); }
+
+    uint32_t memoryType(uint32_t bits, VkMemoryPropertyFlags want) const {
+        for (uint32_t i = 0; i < memProps.memoryTypeCount; ++i)
+            if ((bits & (1u << i)) && (memProps.memoryTypes[i].propertyFlags & want) == want) return i;
+        return UINT32_MAX;
+    }
+
+    Status createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Buffer& b, const char* what) {
+        destroyBuffer(b);
+        VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+        bi.size = std::max<VkDeviceSize>(size, 16);
+        bi.usage = usage;
+        bi.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+        VK_TRY(vkCreateBuffer(device, &bi, nullptr, &b.buffer));
+        VkMemoryRequirements req;
+        vkGetBufferMemoryRequirements(device, b.buffer, &req);
+        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        ai.allocationSize = req.size;
+        ai.memoryTypeIndex = memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        if (ai.memoryTypeIndex == UINT32_MAX)
+            return Status::error(std::string("backend_vk: no host-visible coherent memory for ") + what);
+        VK_TRY(vkAllocateMemory(device, &ai, nullptr, &b.memory));
+        VK_TRY(vkBindBufferMemory(device, b.buffer, b.memory, 0));
+        VK_TRY(vkMapMemory(device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+        b.size = bi.size;
+        return {};
+    }
+
+    template <typename T>
+    Status uploadArray(const std::vector<T>& data, VkBufferUsageFlags usage, Buffer& b, const char* what) {
+        LOCKSTEP_TRY(createBuffer(VkDeviceSize(data.size() * sizeof(T)), usage, b, what));
+        if (!data.empty()) std::memcpy(b.mapped, data.data(), data.size() * sizeof(T));
+        return {};
+    }
+
+    void destroyBuffer(Buffer& b) {
+        if (!device) return;
+        if (b.buffer) vkDestroyBuffer(device, b.buffer, nullptr);
+        if (b.memory) vkFreeMemory(device, b.memory, nullptr);
+        b = Buffer{};
+    }
+
+    void destroyTarget() {
+        if (!device) return;
+        if (framebuffer) vkDestroyFramebuffer(device, framebuffer, nullptr);
+        if (colorView) vkDestroyImageView(device, colorView, nullptr);
+        if (depthView) vkDestroyImageView(device, depthView, nullptr);
+        if (colorImage) vkDestroyImage(device, colorImage, nullptr);
+        if (depthImage) vkDestroyImage(device, depthImage, nullptr);
+        if (colorMemory) vkFreeMemory(device, colorMemory, nullptr);
+        if (depthMemory) vkFreeMemory(device, depthMemory, nullptr);
+        destroyBuffer(colorReadback);
+        destroyBuffer(depthReadback);
+        framebuffer = VK_NULL_HANDLE; colorView = depthView = VK_NULL_HANDLE; colorImage = depthImage = VK_NULL_HANDLE;
+        colorMemory = depthMemory = VK_NULL_HANDLE;
+        width = height = 0;
+        haveFrame = false;
+    }
+
+    void destroy() {
+        if (device) {
+            vkDeviceWaitIdle(device);
+            for (auto& [key, p] : pipelines) vkDestroyPipeline(device, p, nullptr);
+            pipelines.clear();
+            for (auto& [id, m] : meshes) {
+                destroyBuffer(m.positions); destroyBuffer(m.normals); destroyBuffer(m.colors);
+                for (auto& [k, l] : m.lists) destroyBuffer(l.first);
+            }
+            meshes.clear();
+            destroyBuffer(uniforms);
+            destroyTarget();
+            if (vert) vkDestroyShaderModule(device, vert, nullptr);
+            if (frag) vkDestroyShaderModule(device, frag, nullptr);
+            if (descriptorPool) vkDestroyDescriptorPool(device, descriptorPool, nullptr);
+            if (pipelineLayout) vkDestroyPipelineLayout(device, pipelineLayout, nullptr);
+            if (setLayout) vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
+            if (renderPass) vkDestroyRenderPass(device, renderPass, nullptr);
+            if (fence) vkDestroyFence(device, fence, nullptr);
+            if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
+            vkDestroyDevice(device, nullptr);
+            device = VK_NULL_HANDLE;
+        }
+        if (messenger) {
+            auto destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+                vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+            if (destroyMessenger) destroyMessenger(instance, messenger, nullptr);
+            messenger = VK_NULL_HANDLE;
+        }
+        if (instance) vkDestroyInstance(instance, nullptr);
+        instance = VK_NULL_HANDLE;
+    }
+
+    static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                        VkDebugUtilsMessageTypeFlagsEXT type,
+                                                        const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+        auto* self = static_cast<Impl*>(user);
+        const bool serious = severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
+        // Info-level validation messages count only when they are real checks (a VUID), not the
+        // layer's own status lines ("Khronos Validation Layer Active", shader cache notes).
+        const char* id = data && data->pMessageIdName ? data->pMessageIdName : "";
+        const bool validation = (type & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT) != 0 &&
+                                severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT && std::strncmp(id, "VUID-", 5) == 0;
+        if (serious || validation) self->messages.push_back(data && data->pMessage ? data->pMessage : "(no message)");
+        return VK_FALSE;
+    }
+
+    Status init(const VkOptions& opt);
+    Status ensureTarget(int w, int h);
+    Status ensureMesh(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu*& gpu, const std::pair<Buffer, PrimitiveList>*& list);
+    Status pipeline(const PipelineKey& key, VkPipeline& out);
+    Status drawFrame(const core::Frame& frame);
+    Status readback(core::Image& out);
+};
+
+// ---------------------------------------------------------------------------------------------
+Status VkBackend::Impl::init(const VkOptions& opt) {
+    // --- 1. instance: Vulkan 1.2 (1.1 at least), optional validation layer + debug messenger ---
+    uint32_t instanceVersion = VK_API_VERSION_1_0;
+    vkEnumerateInstanceVersion(&instanceVersion);
+    if (instanceVersion < VK_API_VERSION_1_1)
+        return Status::error("backend_vk: the Vulkan loader only offers 1.0; Lockstep needs 1.1+");
+    const uint32_t apiVersion = instanceVersion >= VK_API_VERSION_1_2 ? VK_API_VERSION_1_2 : VK_API_VERSION_1_1;
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "lockstep";
+    app.pEngineName = "lockstep";
+    app.apiVersion = apiVersion;
+    std::vector<const char*> layers, instanceExts;
+    if (opt.validation) {
+        uint32_t n = 0;
+        vkEnumerateInstanceLayerProperties(&n, nullptr);
+        std::vector<VkLayerProperties> avail(n);
+        vkEnumerateInstanceLayerProperties(&n, avail.data());
+        bool found = false;
+        for (auto& l : avail) found |= std::strcmp(l.layerName, "VK_LAYER_KHRONOS_validation") == 0;
+        if (!found) return Status::error("backend_vk: validation requested but VK_LAYER_KHRONOS_validation is not installed");
+        layers.push_back("VK_LAYER_KHRONOS_validation");
+        instanceExts.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+    VkDebugUtilsMessengerCreateInfoEXT dbg{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    dbg.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                          VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    dbg.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    dbg.pfnUserCallback = &Impl::debugCallback;
+    dbg.pUserData = this;
+    VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    ici.pApplicationInfo = &app;
+    ici.enabledLayerCount = uint32_t(layers.size());
+    ici.ppEnabledLayerNames = layers.data();
+    ici.enabledExtensionCount = uint32_t(instanceExts.size());
+    ici.ppEnabledExtensionNames = instanceExts.data();
+    if (opt.validation) ici.pNext = &dbg;  // also reports instance creation/destruction
+    VK_TRY(vkCreateInstance(&ici, nullptr, &instance));
+    if (opt.validation) {
+        auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+        if (!createMessenger) return Status::error("backend_vk: vkCreateDebugUtilsMessengerEXT not found");
+        VK_TRY(createMessenger(instance, &dbg, nullptr, &messenger));
+    }
+
+    // --- 2. physical device: deviceHint substring, else prefer llvmpipe (lavapipe), else the first ---
+    uint32_t count = 0;
+    VK_TRY(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+    std::vector<VkPhysicalDevice> devices(count);
+    VK_TRY(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
+    if (devices.empty()) return Status::error("backend_vk: no Vulkan physical device (is mesa-vulkan-drivers installed?)");
+    const std::string hint = opt.deviceHint.empty() ? "llvmpipe" : opt.deviceHint;
+    for (VkPhysicalDevice d : devices) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(d, &p);
+        if (std::string(p.deviceName).find(hint) != std::string::npos) { physical = d; break; }
+    }
+    if (!physical) {
+        if (!opt.deviceHint.empty()) return Status::error("backend_vk: no physical device matches hint '" + opt.deviceHint + "'");
+        physical = devices[0];
+    }
+    vkGetPhysicalDeviceProperties(physical, &props);
+    vkGetPhysicalDeviceMemoryProperties(physical, &memProps);
+    if (props.apiVersion < VK_API_VERSION_1_1) return Status::error(std::string("backend_vk: ") + props.deviceName + " is Vulkan 1.0; need 1.1+");
+    if (apiVersion >= VK_API_VERSION_1_2 && props.apiVersion >= VK_API_VERSION_1_2) {
+        VkPhysicalDeviceDriverProperties dp{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+        VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+        p2.pNext = &dp;
+        vkGetPhysicalDeviceProperties2(physical, &p2);
+        driverName = dp.driverName;
+        driverInfo = dp.driverInfo;
+    }
+
+    // --- 3. device: graphics queue; provoking vertex LAST, depth clip control, Bresenham lines ---
+    uint32_t extCount = 0;
+    vkEnumerateDeviceExtensionProperties(physical, nullptr, &extCount, nullptr);
+    std::vector<VkExtensionProperties> exts(extCount);
+    vkEnumerateDeviceExtensionProperties(physical, nullptr, &extCount, exts.data());
+    const char* required[] = {VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME,
+                              VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME};
+    for (const char* e : required)
+        if (!hasExtension(exts, e)) return Status::error(std::string("backend_vk: device ") + props.deviceName + " lacks " + e);
+
+    VkPhysicalDeviceProvokingVertexFeaturesEXT pvF{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
+    VkPhysicalDeviceDepthClipControlFeaturesEXT dccF{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
+    VkPhysicalDeviceLineRasterizationFeaturesEXT lrF{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};
+    pvF.pNext = &dccF;
+    dccF.pNext = &lrF;
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    f2.pNext = &pvF;
+    vkGetPhysicalDeviceFeatures2(physical, &f2);
+    if (!pvF.provokingVertexLast) return Status::error("backend_vk: VK_EXT_provoking_vertex without provokingVertexLast");
+    if (!dccF.depthClipControl) return Status::error("backend_vk: VK_EXT_depth_clip_control without depthClipControl");
+    if (!lrF.bresenhamLines) return Status::error("backend_vk: VK_EXT_line_rasterization without bresenhamLines");
+
+    uint32_t qfCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &qfCount, nullptr);
+    std::vector<VkQueueFamilyProperties> qfs(qfCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &qfCount, qfs.data());
+    queueFamily = UINT32_MAX;
+    for (uint32_t i = 0; i < qfCount; ++i)
+        if (qfs[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) { queueFamily = i; break; }
+    if (queueFamily == UINT32_MAX) return Status::error(std::string("backend_vk: ") + props.deviceName + " has no graphics queue");
+
+    VkPhysicalDeviceProvokingVertexFeaturesEXT pvOn{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
+    VkPhysicalDeviceDepthClipControlFeaturesEXT dccOn{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
+    VkPhysicalDeviceLineRasterizationFeaturesEXT lrOn{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};
+    pvOn.provokingVertexLast = VK_TRUE;
+    dccOn.depthClipControl = VK_TRUE;
+    lrOn.bresenhamLines = VK_TRUE;
+    pvOn.pNext = &dccOn;
+    dccOn.pNext = &lrOn;
+    VkPhysicalDeviceFeatures2 on{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    on.pNext = &pvOn;
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    qci.queueFamilyIndex = queueFamily;
+    qci.queueCount = 1;
+    qci.pQueuePriorities = &priority;
+    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    dci.pNext = &on;
+    dci.queueCreateInfoCount = 1;
+    dci.pQueueCreateInfos = &qci;
+    dci.enabledExtensionCount = uint32_t(std::size(required));
+    dci.ppEnabledExtensionNames = required;
+    VK_TRY(vkCreateDevice(physical, &dci, nullptr, &device));
+    vkGetDeviceQueue(device, queueFamily, 0, &queue);
+
+    // --- 4. formats: RGBA8 UNORM colour, D24S8 depth (GL_DEPTH24_STENCIL8's precision) ---
+    VkFormatProperties fp;
+    vkGetPhysicalDeviceFormatProperties(physical, kColorFormat, &fp);
+    if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
+        return Status::error("backend_vk: VK_FORMAT_R8G8B8A8_UNORM is not a blendable colour attachment");
+    vkGetPhysicalDeviceFormatProperties(physical, kDepthFormat, &fp);
+    if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
+        return Status::error("backend_vk: VK_FORMAT_D24_UNORM_S8_UINT is not a depth attachment on this device");
+
+    // --- 5. command pool, command buffer, fence ---
+    VkCommandPoolCreateInfo cpi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    cpi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    cpi.queueFamilyIndex = queueFamily;
+    VK_TRY(vkCreateCommandPool(device, &cpi, nullptr, &commandPool));
+    VkCommandBufferAllocateInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    cbi.commandPool = commandPool;
+    cbi.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    cbi.commandBufferCount = 1;
+    VK_TRY(vkAllocateCommandBuffers(device, &cbi, &cmd));
+    VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VK_TRY(vkCreateFence(device, &fci, nullptr, &fence));
+
+    // --- 6. render pass: clear colour + depth, store both, end in transfer-source layout ---
+    VkAttachmentDescription att[2]{};
+    att[0].format = kColorFormat;
+    att[0].samples = VK_SAMPLE_COUNT_1_BIT;
+    att[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    att[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    att[0].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    att[1] = att[0];
+    att[1].format = kDepthFormat;
+    att[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription sub{};
+    sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    sub.colorAttachmentCount = 1;
+    sub.pColorAttachments = &colorRef;
+    sub.pDepthStencilAttachment = &depthRef;
+    VkSubpassDependency deps[2]{};
+    deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+    deps[0].dstSubpass = 0;
+    deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+    deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT;
+    deps[1].srcSubpass = 0;
+    deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+    deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    VkRenderPassCreateInfo rpi{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    rpi.attachmentCount = 2;
+    rpi.pAttachments = att;
+    rpi.subpassCount = 1;
+    rpi.pSubpasses = &sub;
+    rpi.dependencyCount = 2;
+    rpi.pDependencies = deps;
+    VK_TRY(vkCreateRenderPass(device, &rpi, nullptr, &renderPass));
+
+    // --- 7. descriptors: one dynamic uniform buffer (FFUniforms per draw), shaders ---
+    VkDescriptorSetLayoutBinding bind{};
+    bind.binding = 0;
+    bind.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    bind.descriptorCount = 1;
+    bind.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    VkDescriptorSetLayoutCreateInfo dsl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    dsl.bindingCount = 1;
+    dsl.pBindings = &bind;
+    VK_TRY(vkCreateDescriptorSetLayout(device, &dsl, nullptr, &setLayout));
+    VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    pli.setLayoutCount = 1;
+    pli.pSetLayouts = &setLayout;
+    VK_TRY(vkCreatePipelineLayout(device, &pli, nullptr, &pipelineLayout));
+    VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1};
+    VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    dpi.maxSets = 1;
+    dpi.poolSizeCount = 1;
+    dpi.pPoolSizes = &ps;
+    VK_TRY(vkCreateDescriptorPool(device, &dpi, nullptr, &descriptorPool));
+    VkDescriptorSetAllocateInfo dsa{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    dsa.descriptorPool = descriptorPool;
+    dsa.descriptorSetCount = 1;
+    dsa.pSetLayouts = &setLayout;
+    VK_TRY(vkAllocateDescriptorSets(device, &dsa, &descriptorSet));
+    const VkDeviceSize align = std::max<VkDeviceSize>(props.limits.minUniformBufferOffsetAlignment, 16);
+    uniformStride = (sizeof(core::FFUniforms) + align - 1) / align * align;
+
+    auto module = [&](shaders::SpirvBlob blob, VkShaderModule& out) -> Status {
+        VkShaderModuleCreateInfo smi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        smi.codeSize = blob.bytes();
+        smi.pCode = blob.words;
+        VK_TRY(vkCreateShaderModule(device, &smi, nullptr, &out));
+        return {};
+    };
+    LOCKSTEP_TRY(module(shaders::ffVertSpirv(), vert));
+    LOCKSTEP_TRY(module(shaders::ffFragSpirv(), frag));
+    if (const char* env = std::getenv("LOCKSTEP_VK_POSITION_FORM")) positionForm = std::atoi(env);  // experiments only
+    return {};
+}
+
+// ---------------------------------------------------------------------------------------------
+Status VkBackend::Impl::ensureTarget(int w, int h) {
+    if (w == width && h == height && colorImage) return {};
+    if (w <= 0 || h <= 0) return Status::error("backend_vk: frame size " + std::to_string(w) + "x" + std::to_string(h) + " is empty");
+    vkDeviceWaitIdle(device);
+    destroyTarget();
+    // --- 8. offscreen target: colour + depth images, views, framebuffer, readback buffers ---
+    auto image = [&](VkFormat fmt, VkImageUsageFlags usage, VkImageAspectFlags aspect, VkImage& img, VkDeviceMemory& mem,
+                     VkImageView& view) -> Status {
+        VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+        ii.imageType = VK_IMAGE_TYPE_2D;
+        ii.format = fmt;
+        ii.extent = {uint32_t(w), uint32_t(h), 1};
+        ii.mipLevels = 1;
+        ii.arrayLayers = 1;
+        ii.samples = VK_SAMPLE_COUNT_1_BIT;
+        ii.tiling = VK_IMAGE_TILING_OPTIMAL;
+        ii.usage = usage | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        VK_TRY(vkCreateImage(device, &ii, nullptr, &img));
+        VkMemoryRequirements req;
+        vkGetImageMemoryRequirements(device, img, &req);
+        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        ai.allocationSize = req.size;
+        ai.memoryTypeIndex = memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        if (ai.memoryTypeIndex == UINT32_MAX) ai.memoryTypeIndex = memoryType(req.memoryTypeBits, 0);
+        VK_TRY(vkAllocateMemory(device, &ai, nullptr, &mem));
+        VK_TRY(vkBindImageMemory(device, img, mem, 0));
+        VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        vi.image = img;
+        vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        vi.format = fmt;
+        vi.subresourceRange = {aspect, 0, 1, 0, 1};
+        VK_TRY(vkCreateImageView(device, &vi, nullptr, &view));
+        return {};
+    };
+    LOCKSTEP_TRY(image(kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT, colorImage, colorMemory, colorView));
+    LOCKSTEP_TRY(image(kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                       VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, depthImage, depthMemory, depthView));
+    VkImageView views[2] = {colorView, depthView};
+    VkFramebufferCreateInfo fbi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    fbi.renderPass = renderPass;
+    fbi.attachmentCount = 2;
+    fbi.pAttachments = views;
+    fbi.width = uint32_t(w);
+    fbi.height = uint32_t(h);
+    fbi.layers = 1;
+    VK_TRY(vkCreateFramebuffer(device, &fbi, nullptr, &framebuffer));
+    const VkDeviceSize pixels = VkDeviceSize(w) * VkDeviceSize(h);
+    LOCKSTEP_TRY(createBuffer(pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, colorReadback, "colour readback"));
+    LOCKSTEP_TRY(createBuffer(pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, depthReadback, "depth readback"));
+    width = w;
+    height = h;
+    return {};
+}
+
+Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu*& gpu,
+                                   const std::pair<Buffer, PrimitiveList>*& list) {
+    auto it = meshes.find(mesh.id);
+    if (it == meshes.end()) {
+        const std::size_t n = mesh.positions.size();
+        if (!mesh.normals.empty() && mesh.normals.size() != n)
+            return Status::error("backend_vk: mesh '" + mesh.name + "' has " + std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) + " positions");
+        if (!mesh.colors.empty() && mesh.colors.size() != n)
+            return Status::error("backend_vk: mesh '" + mesh.name + "' has " + std::to_string(mesh.colors.size()) + " colours for " + std::to_string(n) + " positions");
+        for (std::uint32_t i : mesh.indices)
+            if (i >= n) return Status::error("backend_vk: mesh '" + mesh.name + "' index " + std::to_string(i) + " out of range");
+        MeshGpu m;
+        // Missing arrays take GL's current values: normal (0,0,1); colours are then ignored by the shader.
+        std::vector<glm::vec3> normals = mesh.normals.empty() ? std::vector<glm::vec3>(n, glm::vec3(0, 0, 1)) : mesh.normals;
+        std::vector<glm::vec4> colors = mesh.colors.empty() ? std::vector<glm::vec4>(n, glm::vec4(1.0f)) : mesh.colors;
+        LOCKSTEP_TRY(uploadArray(mesh.positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.positions, "positions"));
+        LOCKSTEP_TRY(uploadArray(normals, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.normals, "normals"));
+        LOCKSTEP_TRY(uploadArray(colors, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.colors, "colours"));
+        it = meshes.emplace(mesh.id, std::move(m)).first;
+    }
+    gpu = &it->second;
+    auto key = std::make_pair(flat, indexedPath);
+    auto lit = gpu->lists.find(key);
+    if (lit == gpu->lists.end()) {
+        std::pair<Buffer, PrimitiveList> entry;
+        entry.second = convertPrimitives(mesh, flat, indexedPath);
+        LOCKSTEP_TRY(uploadArray(entry.second.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, entry.first, "indices"));
+        lit = gpu->lists.emplace(key, std::move(entry)).first;
+    }
+    list = &lit->second;
+    return {};
+}
+
+// ---------------------------------------------------------------------------------------------
+Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
+    auto it = pipelines.find(key);
+    if (it != pipelines.end()) { out = it->second; return {}; }
+    // --- 9. graphics pipeline for one render-state key (created lazily, cached) ---
+    VkSpecializationMapEntry vEntry{0, 0, sizeof(int32_t)};
+    int32_t vData = positionForm;
+    VkSpecializationInfo vSpec{1, &vEntry, sizeof(vData), &vData};
+    VkSpecializationMapEntry fEntry{1, 0, sizeof(VkBool32)};
+    VkBool32 fData = key.flat ? VK_TRUE : VK_FALSE;
+    VkSpecializationInfo fSpec{1, &fEntry, sizeof(fData), &fData};
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = vert;
+    stages[0].pName = "main";
+    stages[0].pSpecializationInfo = &vSpec;
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = frag;
+    stages[1].pName = "main";
+    stages[1].pSpecializationInfo = &fSpec;
+
+    VkVertexInputBindingDescription bindings[3] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {2, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX}};
+    VkVertexInputAttributeDescription attrs[3] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+                                                  {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                                  {2, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
+    VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vin.vertexBindingDescriptionCount = 3;
+    vin.pVertexBindingDescriptions = bindings;
+    vin.vertexAttributeDescriptionCount = 3;
+    vin.pVertexAttributeDescriptions = attrs;
+    VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    ia.topology = vkTopology(key.topology);
+
+    VkPipelineViewportDepthClipControlCreateInfoEXT clip{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_DEPTH_CLIP_CONTROL_CREATE_INFO_EXT};
+    clip.negativeOneToOne = VK_TRUE;  // GL clip-space z in [-w, w]
+    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    vp.pNext = &clip;
+    vp.viewportCount = 1;
+    vp.scissorCount = 1;
+
+    VkPipelineRasterizationProvokingVertexStateCreateInfoEXT pv{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT};
+    pv.provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
+    VkPipelineRasterizationLineStateCreateInfoEXT line{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT};
+    line.lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT;
+    pv.pNext = &line;
+    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    rs.pNext = &pv;
+    rs.polygonMode = VK_POLYGON_MODE_FILL;
+    rs.cullMode = cullMode(key.cull);
+    // Positive viewport height keeps GL's window orientation in memory, which flips the apparent winding.
+    rs.frontFace = key.frontFace == core::FrontFace::CCW ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    rs.lineWidth = 1.0f;
+
+    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    ds.depthTestEnable = key.depthTest ? VK_TRUE : VK_FALSE;
+    ds.depthWriteEnable = key.depthTest && key.depthMask ? VK_TRUE : VK_FALSE;  // GL writes no depth with the test off
+    ds.depthCompareOp = compareOp(key.depthFunc);
+    VkPipelineColorBlendAttachmentState cb{};
+    cb.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    cb.blendEnable = key.blend ? VK_TRUE : VK_FALSE;
+    cb.srcColorBlendFactor = cb.srcAlphaBlendFactor = blendFactor(key.src);
+    cb.dstColorBlendFactor = cb.dstAlphaBlendFactor = blendFactor(key.dst);
+    cb.colorBlendOp = cb.alphaBlendOp = VK_BLEND_OP_ADD;
+    VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    cbs.attachmentCount = 1;
+    cbs.pAttachments = &cb;
+    VkDynamicState dyn[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dys{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dys.dynamicStateCount = 2;
+    dys.pDynamicStates = dyn;
+
+    VkGraphicsPipelineCreateInfo gpi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    gpi.stageCount = 2;
+    gpi.pStages = stages;
+    gpi.pVertexInputState = &vin;
+    gpi.pInputAssemblyState = &ia;
+    gpi.pViewportState = &vp;
+    gpi.pRasterizationState = &rs;
+    gpi.pMultisampleState = &ms;
+    gpi.pDepthStencilState = &ds;
+    gpi.pColorBlendState = &cbs;
+    gpi.pDynamicState = &dys;
+    gpi.layout = pipelineLayout;
+    gpi.renderPass = renderPass;
+    gpi.subpass = 0;
+    VK_TRY(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &gpi, nullptr, &out));
+    pipelines.emplace(key, out);
+    return {};
+}
+
+// ---------------------------------------------------------------------------------------------
+Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
+    // Refuse what is not emulated yet, before touching anything.
+    for (const core::Draw& d : frame.draws) {
+        const core::RenderState& s = d.state;
+        if (!d.mesh) return Status::error("backend_vk: draw '" + d.name + "' has no mesh");
+        if (s.pointSize != 1.0f) return Status::error("backend_vk: draw '" + d.name + "': point size " + std::to_string(s.pointSize) + " not supported yet");
+        if (s.lineWidth != 1.0f) return Status::error("backend_vk: draw '" + d.name + "': line width " + std::to_string(s.lineWidth) + " not supported yet");
+        if (s.polygonFront != core::PolygonMode::Fill || s.polygonBack != core::PolygonMode::Fill)
+            return Status::error("backend_vk: draw '" + d.name + "': glPolygonMode other than GL_FILL not supported yet");
+    }
+    LOCKSTEP_TRY(ensureTarget(frame.width, frame.height));
+
+    // Per-draw constants, laid out at aligned offsets in one host-visible buffer.
+    const VkDeviceSize need = uniformStride * std::max<std::size_t>(frame.draws.size(), 1);
+    if (uniforms.size < need) {
+        vkDeviceWaitIdle(device);
+        LOCKSTEP_TRY(createBuffer(std::max(need, uniforms.size * 2), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, uniforms, "uniforms"));
+        VkDescriptorBufferInfo dbi{uniforms.buffer, 0, sizeof(core::FFUniforms)};
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = descriptorSet;
+        w.dstBinding = 0;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+        w.pBufferInfo = &dbi;
+        vkUpdateDescriptorSets(device, 1, &w, 0, nullptr);
+    }
+
+    struct Recorded { VkPipeline pipeline; const MeshGpu* mesh; const std::pair<Buffer, PrimitiveList>* list; uint32_t offset; };
+    std::vector<Recorded> recs;
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        const core::Draw& d = frame.draws[i];
+        const bool flat = d.state.shadeModel == core::ShadeModel::Flat;
+        const bool indexedPath = d.submission == core::Submission::DrawElements ||
+                                 d.submission == core::Submission::ArrayElement ||
+                                 (d.submission == core::Submission::BufferObject && !d.mesh->indices.empty());
+        MeshGpu* gpu = nullptr;
+        const std::pair<Buffer, PrimitiveList>* list = nullptr;
+        LOCKSTEP_TRY(ensureMesh(*d.mesh, flat, indexedPath, gpu, list));
+        PipelineKey key{list->second.topology, d.state.cull, d.state.frontFace, d.state.depthTest, d.state.depthMask,
+                        d.state.depthFunc, d.state.blend, d.state.blendSrc, d.state.blendDst, flat};
+        if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
+        if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
+        VkPipeline p = VK_NULL_HANDLE;
+        LOCKSTEP_TRY(pipeline(key, p));
+        const core::FFUniforms u = core::ffUniforms(frame, d);
+        const uint32_t offset = uint32_t(uniformStride * i);
+        std::memcpy(static_cast<char*>(uniforms.mapped) + offset, &u, sizeof(u));
+        recs.push_back({p, gpu, list, offset});
+    }
+
+    // --- 10. record: clear, draws, then copy colour and depth into host-visible buffers ---
+    VK_TRY(vkResetCommandBuffer(cmd, 0));
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_TRY(vkBeginCommandBuffer(cmd, &bi));
+    log("vkBeginCommandBuffer(ONE_TIME_SUBMIT)");
+    VkClearValue clears[2];
+    clears[0].color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
+    clears[1].depthStencil = {float(frame.clearDepth), 0};
+    VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    rbi.renderPass = renderPass;
+    rbi.framebuffer = framebuffer;
+    rbi.renderArea = {{0, 0}, {uint32_t(width), uint32_t(height)}};
+    rbi.clearValueCount = 2;
+    rbi.pClearValues = clears;
+    vkCmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
+    {
+        std::ostringstream os;
+        os << "vkCmdBeginRenderPass(" << width << "x" << height << ", clear colour (" << frame.clearColor.r << ", "
+           << frame.clearColor.g << ", " << frame.clearColor.b << ", " << frame.clearColor.a << "), depth " << frame.clearDepth << ")";
+        log(os.str());
+    }
+    const core::Viewport v = frame.effectiveViewport();
+    VkViewport viewport{float(v.x), float(v.y), float(v.width), float(v.height), float(frame.depthNear), float(frame.depthFar)};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);  // positive height: memory row 0 = GL window row 0
+    VkRect2D scissor{{0, 0}, {uint32_t(width), uint32_t(height)}};
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    {
+        std::ostringstream os;
+        os << "vkCmdSetViewport(" << v.x << ", " << v.y << ", " << v.width << ", " << v.height << ", " << frame.depthNear << ", " << frame.depthFar << ")";
+        log(os.str());
+        log("vkCmdSetScissor(0, 0, " + std::to_string(width) + ", " + std::to_string(height) + ")");
+    }
+    VkPipeline bound = VK_NULL_HANDLE;
+    for (std::size_t i = 0; i < recs.size(); ++i) {
+        const Recorded& r = recs[i];
+        if (r.list->second.indices.empty()) continue;
+        if (r.pipeline != bound) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline);
+            log("vkCmdBindPipeline(GRAPHICS, pipeline for '" + frame.draws[i].name + "')");
+            bound = r.pipeline;
+        }
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 1, &descriptorSet, 1, &r.offset);
+        log("vkCmdBindDescriptorSets(GRAPHICS, set 0, dynamic offset " + std::to_string(r.offset) + ")");
+        VkBuffer vbs[3] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer};
+        VkDeviceSize offs[3] = {0, 0, 0};
+        vkCmdBindVertexBuffers(cmd, 0, 3, vbs, offs);
+        log("vkCmdBindVertexBuffers(0, 3: positions, normals, colours of '" + frame.draws[i].mesh->name + "')");
+        vkCmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
+        log("vkCmdBindIndexBuffer(UINT32)");
+        const uint32_t count = uint32_t(r.list->second.indices.size());
+        vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
+        log("vkCmdDrawIndexed(" + std::to_string(count) + ", 1, 0, 0, 0)");
+    }
+    vkCmdEndRenderPass(cmd);
+    log("vkCmdEndRenderPass()");
+
+    // The render pass leaves both images in TRANSFER_SRC_OPTIMAL (its final layouts + dependency).
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {uint32_t(width), uint32_t(height), 1};
+    vkCmdCopyImageToBuffer(cmd, colorImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colorReadback.buffer, 1, &region);
+    log("vkCmdCopyImageToBuffer(colour R8G8B8A8_UNORM -> host buffer)");
+    region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
+    vkCmdCopyImageToBuffer(cmd, depthImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depthReadback.buffer, 1, &region);
+    log("vkCmdCopyImageToBuffer(depth aspect D24 as X8_D24 words -> host buffer)");
+    VkBufferMemoryBarrier toHost[2]{};
+    for (int i = 0; i < 2; ++i) {
+        toHost[i].sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+        toHost[i].srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        toHost[i].dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        toHost[i].srcQueueFamilyIndex = toHost[i].dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toHost[i].buffer = i == 0 ? colorReadback.buffer : depthReadback.buffer;
+        toHost[i].size = VK_WHOLE_SIZE;
+    }
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 2, toHost, 0, nullptr);
+    log("vkCmdPipelineBarrier(TRANSFER_WRITE -> HOST_READ on both readback buffers)");
+    VK_TRY(vkEndCommandBuffer(cmd));
+    log("vkEndCommandBuffer()");
+
+    // --- 11. submit and wait ---
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &cmd;
+    VK_TRY(vkResetFences(device, 1, &fence));
+    VK_TRY(vkQueueSubmit(queue, 1, &si, fence));
+    log("vkQueueSubmit(1 command buffer, fence)");
+    VK_TRY(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    log("vkWaitForFences(fence)");
+    haveFrame = true;
+    return {};
+}
+
+Status VkBackend::Impl::readback(core::Image& out) {
+    if (!haveFrame) return Status::error("backend_vk: readback() before a successful draw()");
+    out.resize(width, height);
+    const auto* rgba = static_cast<const std::uint8_t*>(colorReadback.mapped);
+    const auto* z = static_cast<const std::uint32_t*>(depthReadback.mapped);
+    for (int y = 0; y < height; ++y) {
+        const int src = height - 1 - y;  // VK row 0 is GL's bottom row; Image row 0 is the top
+        std::memcpy(&out.rgba[std::size_t(y) * width * 4], rgba + std::size_t(src) * width * 4, std::size_t(width) * 4);
+        for (int x = 0; x < width; ++x)
+            out.depth[std::size_t(y) * width + x] = core::depthFromUnorm24(z[std::size_t(src) * width + x]);
+    }
+    return {};
+}
+
+// ---------------------------------------------------------------------------------------------
+VkBackend::VkBackend() : impl_(std::make_unique<Impl>()) {}
+VkBackend::~VkBackend() = default;
+
+core::DeviceInfo VkBackend::device() const {
+    core::DeviceInfo info;
+    const uint32_t v = impl_->props.apiVersion;
+    info.api = "Vulkan " + std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
+               std::to_string(VK_API_VERSION_PATCH(v));
+    if (!impl_->driverInfo.empty()) info.api += " " + impl_->driverInfo;
+    info.renderer = impl_->props.deviceName;
+    std::string dn = impl_->driverName;
+    info.driver = dn.find("llvmpipe") != std::string::npos || info.renderer.find("llvmpipe") != std::string::npos ? "lavapipe" : dn;
+    return info;
+}
+
+Status VkBackend::draw(const core::Frame& frame) {
+    impl_->trace = trace_;
+    return impl_->drawFrame(frame);
+}
+
+Status VkBackend::readback(core::Image& out) { return impl_->readback(out); }
+
+std::size_t VkBackend::validationMessageCount() const { return impl_->messages.size(); }
+const std::vector<std::string>& VkBackend::validationMessages() const { return impl_->messages; }
+
+Status createVkBackend(const VkOptions& options, std::unique_ptr<VkBackend>& out) {
+    std::unique_ptr<VkBackend> b(new VkBackend());
+    LOCKSTEP_TRY(b->impl_->init(options));
+    out = std::move(b);
+    return {};
+}
+
+}  // namespace lockstep::backend_vk

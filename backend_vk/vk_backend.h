@@ -1,0 +1,53 @@
+// backend_vk/vk_backend.h — the Vulkan backend: offscreen RGBA8 + D24S8 target on lavapipe, fixed-function
+// emulation shaders (shaders/ff.*), readback into core::Image.
+//
+// Conventions (DESIGN.md, measured against llvmpipe): positive viewport height, so Vulkan memory row 0
+// is GL window row 0 (the bottom row of the picture); GL_CCW front faces = VK_FRONT_FACE_CLOCKWISE;
+// VK_EXT_depth_clip_control negativeOneToOne for GL clip-space z; VK_EXT_provoking_vertex LAST;
+// VK_EXT_line_rasterization Bresenham lines. Nothing throws; every failure is a Status.
+#pragma once
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/backend.h"
+#include "core/trace.h"
+
+namespace lockstep::backend_vk {
+
+struct VkOptions {
+    bool validation = false;  // enable VK_LAYER_KHRONOS_validation + a debug messenger
+    std::string deviceHint;   // substring of VkPhysicalDeviceProperties::deviceName; "" prefers llvmpipe
+};
+
+class VkBackend : public core::Backend {
+public:
+    ~VkBackend() override;
+    std::string_view name() const override { return "vk"; }
+    core::DeviceInfo device() const override;
+    // Records and submits one frame, waits for the fence. Unsupported state (point size != 1,
+    // line width != 1, polygon mode != fill) fails with "not supported yet" before anything is drawn.
+    core::Status draw(const core::Frame& frame) override;
+    core::Status readback(core::Image& out) override;
+
+    // When set, every vkCmd* / vkQueue* call made by draw() and readback() is appended as a line.
+    void setTrace(core::Trace* trace) { trace_ = trace; }
+
+    // Validation-layer messages (severity >= warning, or any validation-type message) since creation.
+    std::size_t validationMessageCount() const;
+    const std::vector<std::string>& validationMessages() const;
+
+    struct Impl;  // defined in vk_backend.cpp
+
+private:
+    friend core::Status createVkBackend(const VkOptions&, std::unique_ptr<VkBackend>&);
+    VkBackend();
+    std::unique_ptr<Impl> impl_;
+    core::Trace* trace_ = nullptr;
+};
+
+core::Status createVkBackend(const VkOptions& options, std::unique_ptr<VkBackend>& out);
+
+}  // namespace lockstep::backend_vk

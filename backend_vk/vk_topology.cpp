@@ -1,0 +1,61 @@
+// backend_vk/vk_topology.cpp — see vk_topology.h.
+#include "backend_vk/vk_topology.h"
+
+namespace lockstep::backend_vk {
+
+bool isLineTopology(Topology t) { return t == Topology::LineList || t == Topology::LineStrip; }
+bool isPointTopology(Topology t) { return t == Topology::PointList; }
+
+PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedPath) {
+    using core::Prim;
+    std::vector<std::uint32_t> s;  // the vertex sequence GL sees
+    const std::size_t n = mesh.vertexCount();
+    s.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) s.push_back(mesh.indices.empty() ? std::uint32_t(i) : mesh.indices[i]);
+
+    PrimitiveList out;
+    auto& o = out.indices;
+    auto tri = [&](std::size_t a, std::size_t b, std::size_t c) { o.push_back(s[a]); o.push_back(s[b]); o.push_back(s[c]); };
+    // One GL quad (v0 v1 v2 v3 in GL's order); `last` is GL's provoking vertex, which is v3 for
+    // GL_QUADS and the quad strip's 2i+3 (passed as v2 there).
+    auto quad = [&](std::size_t v0, std::size_t v1, std::size_t v2, std::size_t v3, bool stripQuad) {
+        if (!flat && !indexedPath) {
+            tri(v0, v1, v2); tri(v0, v2, v3);
+        } else if (!stripQuad) {
+            tri(v0, v1, v3); tri(v1, v2, v3);
+        } else {  // quad strip, flat or indexed: keep 2i+3 (v2) last in both triangles
+            tri(v0, v1, v2); tri(v3, v0, v2);
+        }
+    };
+
+    switch (mesh.mode) {
+    case Prim::Points: out.topology = Topology::PointList; o = s; break;
+    case Prim::Lines: out.topology = Topology::LineList; o.assign(s.begin(), s.begin() + (n / 2) * 2); break;
+    case Prim::LineStrip: out.topology = Topology::LineStrip; if (n >= 2) o = s; break;
+    case Prim::LineLoop:
+        out.topology = Topology::LineList;
+        if (n >= 2) {
+            for (std::size_t i = 0; i + 1 < n; ++i) { o.push_back(s[i]); o.push_back(s[i + 1]); }
+            o.push_back(s[n - 1]); o.push_back(s[0]);
+        }
+        break;
+    case Prim::Triangles: out.topology = Topology::TriangleList; o.assign(s.begin(), s.begin() + (n / 3) * 3); break;
+    case Prim::TriangleStrip: out.topology = Topology::TriangleStrip; if (n >= 3) o = s; break;
+    case Prim::TriangleFan: out.topology = Topology::TriangleFan; if (n >= 3) o = s; break;
+    case Prim::Quads:
+        out.topology = Topology::TriangleList;
+        for (std::size_t i = 0; i + 3 < n; i += 4) quad(i, i + 1, i + 2, i + 3, false);
+        break;
+    case Prim::QuadStrip:
+        out.topology = Topology::TriangleList;
+        for (std::size_t i = 0; i + 3 < n; i += 2) quad(i, i + 1, i + 3, i + 2, true);
+        break;
+    case Prim::Polygon:
+        out.topology = Topology::TriangleList;
+        for (std::size_t i = 0; i + 2 < n; ++i) tri(i + 1, i + 2, 0);
+        break;
+    }
+    return out;
+}
+
+}  // namespace lockstep::backend_vk

@@ -1,0 +1,32 @@
+// backend_vk/vk_topology.h — GL primitive modes as Vulkan topologies + index lists (CPU only).
+//
+// GL modes Vulkan has natively (points, lines, strips, triangles, fans) keep their topology, so that
+// lavapipe decomposes them with the same gallium code llvmpipe uses. The others are rewritten as
+// lists in the vertex order Mesa's draw module (llvmpipe) emits, with the provoking vertex LAST:
+//   line loop   -> line list (i, i+1) ..., closing (n-1, 0)
+//   quads       -> (0,1,2),(0,2,3) for non-indexed smooth submissions; (0,1,3),(1,2,3) when indexed
+//                  or flat (measured on llvmpipe, see DESIGN.md)
+//   quad strip  -> each quad (2i, 2i+1, 2i+3, 2i+2) split like quads, flat keeps 2i+3 last
+//   polygon     -> (i+1, i+2, 0): GL's provoking vertex for polygons is the first one
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace lockstep::backend_vk {
+
+enum class Topology { PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan };
+
+struct PrimitiveList {
+    Topology topology = Topology::TriangleList;
+    std::vector<std::uint32_t> indices;  // into the mesh's vertex arrays (positions[i] ...)
+};
+
+// `indexedPath`: GL submits with indices (glDrawElements / glArrayElement / indexed buffer objects).
+PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedPath);
+
+bool isLineTopology(Topology t);
+bool isPointTopology(Topology t);
+
+}  // namespace lockstep::backend_vk

@@ -1,0 +1,102 @@
+// core/scene.cpp — evaluation of a Scene into a Frame.
+#include "core/scene.h"
+
+#include <algorithm>
+
+namespace lockstep::core {
+
+double EvalContext::control(const std::string& name) const {
+    if (!controls) return 0.0;
+    for (const Control& c : *controls) {
+        if (c.name != name) continue;
+        if (values) {
+            auto it = values->find(name);
+            if (it != values->end()) return c.clamp(it->second);
+        }
+        return c.initial;
+    }
+    return 0.0;
+}
+
+namespace {
+
+Ops localOps(const Node& n, const EvalContext& ctx) {
+    Ops ops = n.ops;
+    if (n.animate) {
+        Ops more = n.animate(ctx);
+        ops.insert(ops.end(), more.begin(), more.end());
+    }
+    return ops;
+}
+
+void collect(const Node& n, const EvalContext& ctx, std::vector<NodeXform>& chain, std::vector<Draw>& out) {
+    chain.push_back({n.name, localOps(n, ctx)});
+    if (n.mesh) {
+        Draw d;
+        d.name = n.name;
+        d.chain = chain;
+        d.mesh = n.mesh;
+        d.front = n.front;
+        d.back = n.separateBack ? n.back : n.front;
+        d.state = n.state;
+        d.submission = n.submission;
+        out.push_back(std::move(d));
+    }
+    for (const Node& c : n.children) collect(c, ctx, chain, out);
+    chain.pop_back();
+}
+
+bool findChain(const Node& n, const std::string& name, const EvalContext& ctx, std::vector<NodeXform>& chain) {
+    chain.push_back({n.name, localOps(n, ctx)});
+    if (n.name == name) return true;
+    for (const Node& c : n.children)
+        if (findChain(c, name, ctx, chain)) return true;
+    chain.pop_back();
+    return false;
+}
+
+// Eye-space z of the draw's local origin (more negative = farther), for back-to-front sorting.
+float eyeDepth(const Frame& f, const Draw& d) {
+    Ops ops = f.view;
+    for (const NodeXform& l : d.chain) ops.insert(ops.end(), l.ops.begin(), l.ops.end());
+    return transformPoint(matrixOf(ops), {0, 0, 0, 1}).z;
+}
+
+}  // namespace
+
+Frame evaluate(const Scene& scene, double time, const ControlValues& values, int width, int height) {
+    EvalContext ctx{time, &scene.controls, &values};
+    Frame f;
+    f.width = width;
+    f.height = height;
+    f.clearColor = scene.clearColor;
+    const Camera& cam = scene.camera;
+    f.projection = {Op::perspective(cam.fovy, double(width) / double(height), cam.zNear, cam.zFar)};
+    f.view = {Op::lookAt(cam.eye, cam.center, cam.up)};
+    f.lightModel = scene.lightModel;
+    for (std::size_t i = 0; i < scene.lights.size() && i < f.lights.size(); i++) {
+        f.lights[i] = scene.lights[i];
+        if (f.lights[i].modelview.empty()) f.lights[i].modelview = f.view;
+    }
+    std::vector<NodeXform> chain;
+    collect(scene.root, ctx, chain, f.draws);
+    auto firstBlended = std::stable_partition(f.draws.begin(), f.draws.end(), [](const Draw& d) { return !d.state.blend; });
+    std::vector<std::pair<float, Draw>> blended;
+    for (auto it = firstBlended; it != f.draws.end(); ++it) blended.emplace_back(eyeDepth(f, *it), std::move(*it));
+    f.draws.erase(firstBlended, f.draws.end());
+    std::stable_sort(blended.begin(), blended.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& b : blended) f.draws.push_back(std::move(b.second));
+    return f;
+}
+
+bool worldTransform(const Scene& scene, const std::string& node, double time, const ControlValues& values, Mat4& out) {
+    EvalContext ctx{time, &scene.controls, &values};
+    std::vector<NodeXform> chain;
+    if (!findChain(scene.root, node, ctx, chain)) return false;
+    Ops ops;
+    for (const NodeXform& l : chain) ops.insert(ops.end(), l.ops.begin(), l.ops.end());
+    out = matrixOf(ops);
+    return true;
+}
+
+}  // namespace lockstep::core
