@@ -24,8 +24,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 300
 
 bench: build
-	LP_NUM_THREADS=$${LP_NUM_THREADS:-2} $(BUILD)/bench/lockstep_bench --benchmark_repetitions=15 \
-	  --benchmark_report_aggregates_only=true --benchmark_min_time=0.05
+	./scripts/bench.sh $(BUILD) docs/bench.md
 
 clean:
 	rm -rf $(BUILD) out

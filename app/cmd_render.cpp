@@ -7,8 +7,8 @@
 #include "app/commands.h"
 #include "backend_gl/gl_backend.h"
 #include "backend_vk/vk_backend.h"
-#include "core/demo.h"
 #include "core/image.h"
+#include "core/io/load.h"
 #include "core/scene.h"
 
 namespace lockstep::app {
@@ -16,6 +16,7 @@ namespace lockstep::app {
 namespace {
 
 struct RenderArgs {
+    std::string model = "desk-fan";
     std::string backend = "both";
     std::string size = "512x512";
     double time = 1.0;
@@ -46,7 +47,8 @@ int run(const RenderArgs& a) {
     if (!backend_gl::parseGlDriver(a.glDriver, driver))
         return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
 
-    core::Scene scene = core::deskFan();
+    core::Scene scene;
+    if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
     core::ControlValues values;
     for (const std::string& kv : a.controls) {
         const auto eq = kv.find('=');
@@ -56,7 +58,8 @@ int run(const RenderArgs& a) {
         if (eq == std::string::npos || !c) {
             std::string names;
             for (const auto& ctl : scene.controls) names += (names.empty() ? "" : ", ") + ctl.name;
-            return fail(kBadInput, "--control '" + kv + "': expected NAME=VALUE with NAME one of " + names);
+            return fail(kBadInput, "--control '" + kv + "': expected NAME=VALUE with NAME one of " +
+                                       (names.empty() ? std::string("(this model has no controls)") : names));
         }
         try {
             std::size_t used = 0;
@@ -106,17 +109,13 @@ int run(const RenderArgs& a) {
         std::printf("wrote  %s%s.png\n", dir.c_str(), wantGl ? "gl" : "vk");
         return kOk;
     }
-    // The demo's stated tolerance: at most 1 LSB in at most 0.01 % of the pixels. Measured on the
-    // desk fan: 0-5 of 262,144 pixels at 512x512 differ by 1 LSB in one channel (rare vertex-lighting
-    // rounding differences, see docs/agreement.md); depth is held exact.
-    core::Tolerance tol;
-    tol.channelLsb = 1;
-    tol.pixelBudget = std::size_t(w) * std::size_t(h) / 10000;
+    const core::Tolerance tol;  // held to exact agreement: colour and depth bit for bit
     const core::Comparison cmp = core::compare(gl, vk, tol);
     core::Status s = core::writeDiffPng(gl, vk, dir + "diff.png");
     if (s) s = core::writeErrorMaskPng(gl, vk, tol, dir + "mask.png");
+    if (s) s = core::writeSideBySidePng(gl, vk, dir + "side-by-side.png");
     if (!s) return fail(kFailure, s.message());
-    std::printf("wrote  %sgl.png vk.png diff.png mask.png gl-depth.png vk-depth.png\n", dir.c_str());
+    std::printf("wrote  %sgl.png vk.png diff.png mask.png side-by-side.png gl-depth.png vk-depth.png\n", dir.c_str());
     std::printf("compare (%s)\n%s\n", tol.describe().c_str(), cmp.summary().c_str());
     return cmp.pass() ? kOk : kMismatch;
 }
@@ -125,13 +124,14 @@ int run(const RenderArgs& a) {
 
 void addRender(CLI::App& app, int& result) {
     auto args = std::make_shared<RenderArgs>();
-    CLI::App* cmd = app.add_subcommand("render", "Render the demo scene (the manual's desk fan) on GL and/or Vulkan and compare");
+    CLI::App* cmd = app.add_subcommand("render", "Render a model on GL and/or Vulkan, write PNGs and compare the buffers");
+    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`) or a .gltf/.glb/.3ds file")->capture_default_str();
     cmd->add_option("--backend", args->backend, "gl, vk or both")->capture_default_str();
     cmd->add_option("--size", args->size, "target size WxH")->capture_default_str();
     cmd->add_option("--time", args->time, "animation time in seconds")->capture_default_str();
     cmd->add_option("--out", args->out, "folder for gl.png, vk.png, diff.png, mask.png and depth images")->capture_default_str();
     cmd->add_option("--gl-driver", args->glDriver, "osmesa (llvmpipe), softpipe, egl (llvmpipe) or zink")->capture_default_str();
-    cmd->add_option("--control", args->controls, "set a control, NAME=VALUE (repeatable): speed, sweep, tilt");
+    cmd->add_option("--control", args->controls, "set a control, NAME=VALUE (repeatable; `lockstep list` shows each model's)");
     cmd->add_flag("--validation", args->validation, "enable the Vulkan validation layers; any message fails");
     cmd->callback([args, &result] { result = run(*args); });
 }

@@ -8,5 +8,10 @@ enum Exit { kOk = 0, kMismatch = 1, kBadInput = 2, kFailure = 3 };
 
 // Each registers its subcommand; the callback stores the exit code in `result`.
 void addRender(CLI::App& app, int& result);
+void addList(CLI::App& app, int& result);
+void addConform(CLI::App& app, int& result);  // conform, lint, report
+void addAgreement(CLI::App& app, int& result);
+void addExport(CLI::App& app, int& result);
+void addContactSheet(CLI::App& app, int& result);
 
 }  // namespace lockstep::app

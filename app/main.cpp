@@ -10,6 +10,11 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int result = lockstep::app::kOk;
     lockstep::app::addRender(app, result);
+    lockstep::app::addList(app, result);
+    lockstep::app::addConform(app, result);
+    lockstep::app::addAgreement(app, result);
+    lockstep::app::addExport(app, result);
+    lockstep::app::addContactSheet(app, result);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -38,7 +38,8 @@ namespace lockstep::backend_gl {
     X(Materialf) X(Begin) X(End) X(ArrayElement) X(EnableClientState) X(DisableClientState)        \
     X(VertexPointer) X(NormalPointer) X(ColorPointer) X(TexCoordPointer) X(DrawArrays)             \
     X(DrawElements) X(Finish) X(ReadPixels) X(PixelStorei) X(GenBuffers) X(BindBuffer)             \
-    X(BufferData) X(DeleteBuffers)
+    X(BufferData) X(DeleteBuffers) X(GenTextures) X(BindTexture) X(TexImage2D) X(TexParameteri)   \
+    X(TexEnvi) X(DeleteTextures) X(PolygonOffset)
 #define LOCKSTEP_GL_FBO_FUNCS(X)                                                                 \
     X(GenFramebuffers) X(BindFramebuffer) X(GenRenderbuffers) X(BindRenderbuffer)                  \
     X(RenderbufferStorage) X(FramebufferRenderbuffer) X(CheckFramebufferStatus)                    \
@@ -164,6 +165,16 @@ public:
     void BindBuffer(GLenum t, GLuint b);
     void BufferData(GLenum t, GLsizeiptr n, const void* d, GLenum u) { rec("glBufferData", En{t}, long(n), Txt{"data"}, En{u}); fn.BufferData(t, n, d, u); }
     void DeleteBuffers(GLsizei n, const GLuint* b) { rec("glDeleteBuffers", n, Uv{b, n}); fn.DeleteBuffers(n, b); }
+    void GenTextures(GLsizei n, GLuint* t) { fn.GenTextures(n, t); rec("glGenTextures", n, Uv{t, n}); }
+    void BindTexture(GLenum target, GLuint t) { rec("glBindTexture", En{target}, t); fn.BindTexture(target, t); }
+    void TexImage2D(GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h, GLint border, GLenum f, GLenum t, const void* p) {
+        rec("glTexImage2D", En{target}, level, En{GLenum(internal)}, w, h, border, En{f}, En{t}, Txt{"pixels"});
+        fn.TexImage2D(target, level, internal, w, h, border, f, t, p);
+    }
+    void TexParameteri(GLenum target, GLenum p, GLint v) { rec("glTexParameteri", En{target}, En{p}, En{GLenum(v)}); fn.TexParameteri(target, p, v); }
+    void TexEnvi(GLenum target, GLenum p, GLint v) { rec("glTexEnvi", En{target}, En{p}, En{GLenum(v)}); fn.TexEnvi(target, p, v); }
+    void DeleteTextures(GLsizei n, const GLuint* t) { rec("glDeleteTextures", n, Uv{t, n}); fn.DeleteTextures(n, t); }
+    void PolygonOffset(GLfloat factor, GLfloat units) { rec("glPolygonOffset", factor, units); fn.PolygonOffset(factor, units); }
     void GenFramebuffers(GLsizei n, GLuint* f) { fn.GenFramebuffers(n, f); rec(fbo("glGenFramebuffers"), n, Uv{f, n}); }
     void BindFramebuffer(GLenum t, GLuint f) { rec(fbo("glBindFramebuffer"), En{t}, f); fn.BindFramebuffer(t, f); }
     void GenRenderbuffers(GLsizei n, GLuint* r) { fn.GenRenderbuffers(n, r); rec(fbo("glGenRenderbuffers"), n, Uv{r, n}); }

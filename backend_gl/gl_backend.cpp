@@ -92,6 +92,26 @@ GLenum glPolygon(core::PolygonMode m) {
     return GL_FILL;
 }
 
+GLint glFilter(core::Texture::Filter f) { return f == core::Texture::Filter::Nearest ? GL_NEAREST : GL_LINEAR; }
+
+GLint glWrap(core::Texture::Wrap w) {
+    switch (w) {
+    case core::Texture::Wrap::Repeat: return GL_REPEAT;
+    case core::Texture::Wrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case core::Texture::Wrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+    }
+    return GL_REPEAT;
+}
+
+GLint glTexEnvMode(core::TexEnv e) {
+    switch (e) {
+    case core::TexEnv::Modulate: return GL_MODULATE;
+    case core::TexEnv::Replace: return GL_REPLACE;
+    case core::TexEnv::Decal: return GL_DECAL;
+    }
+    return GL_MODULATE;
+}
+
 GLenum glCull(core::CullMode m) {
     switch (m) {
     case core::CullMode::Front: return GL_FRONT;
@@ -164,6 +184,8 @@ struct GlBackend::Impl {
     int targetW = 0, targetH = 0;
     bool drawn = false;
     std::unordered_map<core::MeshId, MeshBuffers> buffers;
+    std::unordered_map<std::uint64_t, GLuint> textures;  // by core::Texture::id
+    GLuint tempTexture = 0;                              // a texture with id 0, for one draw
     std::unordered_set<core::MeshId> validated;
     std::vector<const core::NodeXform*> pushed;
     std::vector<std::uint8_t> staging;
@@ -172,6 +194,7 @@ struct GlBackend::Impl {
         gl.setTrace(nullptr);
         if (!ctx || !ctx->makeCurrent().ok()) return;
         for (auto& [id, b] : buffers) deleteBuffers(b);
+        for (auto& [id, t] : textures) gl.DeleteTextures(1, &t);
         if (fbo) gl.DeleteFramebuffers(1, &fbo);
         if (colorRb) gl.DeleteRenderbuffers(1, &colorRb);
         if (depthRb) gl.DeleteRenderbuffers(1, &depthRb);
@@ -381,6 +404,38 @@ struct GlBackend::Impl {
         }
     }
 
+    Status validateTexture(const core::Texture& t, const std::string& label) {
+        if (t.width <= 0 || t.height <= 0)
+            return Status::error("backend_gl: " + label + ": texture '" + t.name + "' is " + std::to_string(t.width) + "x" + std::to_string(t.height));
+        if (t.rgba.size() != std::size_t(t.width) * std::size_t(t.height) * 4)
+            return Status::error("backend_gl: " + label + ": texture '" + t.name + "' has " + std::to_string(t.rgba.size()) +
+                                 " bytes for " + std::to_string(t.width) + "x" + std::to_string(t.height) + " RGBA8 texels");
+        return {};
+    }
+
+    // glGenTextures + glTexImage2D(GL_RGBA8) + its filter and wrap parameters, cached per Texture::id
+    // (id 0: a temporary texture, deleted after the draw). Leaves the texture bound.
+    void bindTexture(const core::Texture& t) {
+        if (t.id != 0) {
+            auto it = textures.find(t.id);
+            if (it != textures.end()) {
+                gl.BindTexture(GL_TEXTURE_2D, it->second);
+                return;
+            }
+        }
+        GLuint name = 0;
+        gl.GenTextures(1, &name);
+        gl.BindTexture(GL_TEXTURE_2D, name);
+        gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glFilter(t.minFilter));  // no mipmaps
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, glFilter(t.magFilter));
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(t.wrapS));
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(t.wrapT));
+        if (t.id != 0) textures.emplace(t.id, name);
+        else tempTexture = name;
+    }
+
     void materials(GLenum face, const core::Material& m) {
         gl.Materialfv(face, GL_AMBIENT, &m.ambient[0]);
         gl.Materialfv(face, GL_DIFFUSE, &m.diffuse[0]);
@@ -414,6 +469,19 @@ struct GlBackend::Impl {
         } else {
             gl.PolygonMode(GL_FRONT, glPolygon(s.polygonFront));
             gl.PolygonMode(GL_BACK, glPolygon(s.polygonBack));
+        }
+        enable(GL_POLYGON_OFFSET_FILL, s.polygonOffsetFill);
+        enable(GL_POLYGON_OFFSET_LINE, s.polygonOffsetLine);
+        enable(GL_POLYGON_OFFSET_POINT, s.polygonOffsetPoint);
+        if (s.polygonOffsetFill || s.polygonOffsetLine || s.polygonOffsetPoint)
+            gl.PolygonOffset(s.polygonOffsetFactor, s.polygonOffsetUnits);
+        if (d.texture) {
+            gl.Enable(GL_TEXTURE_2D);
+            bindTexture(*d.texture);
+            gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, glTexEnvMode(d.texEnv));
+            if (d.mesh->texcoords.empty()) gl.TexCoord2f(0.0f, 0.0f);  // a defined current texcoord for every path
+        } else {
+            gl.Disable(GL_TEXTURE_2D);
         }
         if (sameMaterial(d.front, d.back)) {
             materials(GL_FRONT_AND_BACK, d.front);
@@ -470,6 +538,7 @@ struct GlBackend::Impl {
                                      " levels; GL's modelview stack holds " + std::to_string(maxStack) +
                                      " matrices, so at most " + std::to_string(maxStack - 1) + " levels can be pushed over the view");
             LOCKSTEP_TRY(validate(*d.mesh, label));
+            if (d.texture) LOCKSTEP_TRY(validateTexture(*d.texture, label));
             std::size_t common = 0;
             while (common < pushed.size() && common < d.chain.size() && sameLevel(*pushed[common], d.chain[common])) ++common;
             while (pushed.size() > common) {
@@ -483,6 +552,10 @@ struct GlBackend::Impl {
             }
             state(d);
             submit(*d.mesh, d.submission);
+            if (tempTexture) {
+                gl.DeleteTextures(1, &tempTexture);
+                tempTexture = 0;
+            }
             LOCKSTEP_TRY(check(label + " (mesh '" + d.mesh->name + "', " + submissionLabel(d.submission) + ")"));
         }
         return {};
@@ -522,6 +595,9 @@ Status GlBackend::draw(const core::Frame& f) {
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadIdentity();
     m.issue(f.projection);
+    gl.MatrixMode(GL_TEXTURE);
+    gl.LoadIdentity();
+    m.issue(f.textureMatrix);
     gl.MatrixMode(GL_MODELVIEW);
     m.lights(f);
     gl.LoadIdentity();

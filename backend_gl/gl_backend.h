@@ -74,14 +74,20 @@ public:
     //   bind FBO; glDisable(GL_DITHER); glDisable(GL_COLOR_MATERIAL); glViewport(effectiveViewport);
     //   glDepthRange; glClearColor; glClearDepth; glDepthMask(GL_TRUE) (glClear obeys the mask the
     //   last draw left); glClear(COLOR | DEPTH);
-    //   glMatrixMode(GL_PROJECTION); glLoadIdentity; projection ops; glMatrixMode(GL_MODELVIEW);
+    //   glMatrixMode(GL_PROJECTION); glLoadIdentity; projection ops;
+    //   glMatrixMode(GL_TEXTURE); glLoadIdentity; textureMatrix ops; glMatrixMode(GL_MODELVIEW);
     //   glLightModelfv(AMBIENT); glLightModeli(LOCAL_VIEWER, TWO_SIDE);
     //   per light i: glDisable(GL_LIGHTi), or glEnable; glLoadIdentity; light.modelview ops;
     //     glLightfv AMBIENT, DIFFUSE, SPECULAR, POSITION, SPOT_DIRECTION; glLightf SPOT_EXPONENT,
     //     SPOT_CUTOFF, CONSTANT/LINEAR/QUADRATIC_ATTENUATION;
     //   glLoadIdentity; view ops;
     //   per draw: glPopMatrix down to the common prefix of the pushed chain and the draw's chain
-    //     (levels equal in node name and ops), glPushMatrix + ops per new level; render state;
+    //     (levels equal in node name and ops), glPushMatrix + ops per new level; render state
+    //     (incl. glEnable/glDisable(GL_POLYGON_OFFSET_FILL/LINE/POINT) + glPolygonOffset(factor,
+    //     units) when one is on; textured draws: glEnable(GL_TEXTURE_2D), glBindTexture (first use
+    //     of a Texture::id: glGenTextures, glTexImage2D(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE) and
+    //     glTexParameteri min/mag filter and wrap s/t), glTexEnvi(GL_TEXTURE_ENV_MODE), and
+    //     glTexCoord2f(0, 0) when the mesh has no texcoords; else glDisable(GL_TEXTURE_2D));
     //     materials (GL_FRONT_AND_BACK when front == back, else GL_FRONT and GL_BACK); vertices;
     //   glPopMatrix for every level still pushed; glFinish.
     core::Status draw(const core::Frame& frame) override;

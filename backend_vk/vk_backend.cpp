@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <array>
+#include <cmath>
+#include <cstddef>
 #include <map>
 #include <sstream>
 #include <tuple>
@@ -23,6 +26,7 @@ namespace {
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D24_UNORM_S8_UINT;
+constexpr float kSamplerMaxLod = VK_LOD_CLAMP_NONE;  // GL's default GL_TEXTURE_MAX_LOD (1000)
 
 struct Buffer {
     VkBuffer buffer = VK_NULL_HANDLE;
@@ -32,9 +36,20 @@ struct Buffer {
 };
 
 struct MeshGpu {
-    Buffer positions, normals, colors;
+    Buffer positions, normals, colors, texcoords;
     std::map<std::pair<bool, bool>, std::pair<Buffer, PrimitiveList>> lists;  // (flat, indexedPath)
 };
+
+// Specialisation constants of ff.vert / ff.frag (the fixed-function state key), by slot.
+enum SpecSlot : int {
+    kSpecPositionForm, kSpecLit, kSpecNumLights, kSpecKind0, kSpecEye = kSpecKind0 + core::kFFMaxLights, kSpecTwoSide,
+    kSpecLocalViewer, kSpecNormalize, kSpecRescale, kSpecShininessZero, kSpecVertexColor, kSpecTexMatrix, kSpecPointSize,
+    kSpecPolygonPoints,
+    kSpecVertexCount,  // slots above: ff.vert constant ids 0, 2, 3, ... 18, 21, 22, 23
+    kSpecCurrentColor = kSpecVertexCount, kSpecAlphaFunc, kSpecTexEnv,
+    kSpecCount         // ff.frag constant ids 30, 31, 32
+};
+using SpecData = std::array<int32_t, kSpecCount>;
 
 struct PipelineKey {
     Topology topology;
@@ -44,10 +59,43 @@ struct PipelineKey {
     core::CompareFunc depthFunc;
     bool blend;
     core::BlendFactor src, dst;
-    bool flat;
-    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, flat); }
+    core::PolygonMode polygonMode;
+    float lineWidth;
+    bool depthBias;
+    unsigned variant;  // shaders::FFVariant bits: which ff.vert / ff.frag modules
+    SpecData spec;
+    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec); }
     bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
 };
+
+struct TextureGpu {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+};
+
+// One sampler per filter/wrap combination: (min, mag, wrapS, wrapT).
+using SamplerKey = std::tuple<core::Texture::Filter, core::Texture::Filter, core::Texture::Wrap, core::Texture::Wrap>;
+
+VkFilter vkFilter(core::Texture::Filter f) { return f == core::Texture::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+VkSamplerAddressMode vkWrap(core::Texture::Wrap w) {
+    switch (w) {
+    case core::Texture::Wrap::Repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    case core::Texture::Wrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case core::Texture::Wrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    }
+    return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+VkPolygonMode vkPolygonMode(core::PolygonMode m) {
+    switch (m) {
+    case core::PolygonMode::Fill: return VK_POLYGON_MODE_FILL;
+    case core::PolygonMode::Line: return VK_POLYGON_MODE_LINE;
+    case core::PolygonMode::Point: return VK_POLYGON_MODE_POINT;
+    }
+    return VK_POLYGON_MODE_FILL;
+}
 
 VkCompareOp compareOp(core::CompareFunc f) {
     switch (f) {
@@ -120,14 +168,20 @@ struct VkBackend::Impl {
     uint32_t queueFamily = 0;
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool commandPool = VK_NULL_HANDLE;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;      // draw(): the frame
+    VkCommandBuffer readCmd = VK_NULL_HANDLE;  // readback(): image -> buffer copies
+    VkCommandBuffer uploadCmd = VK_NULL_HANDLE;  // texture uploads
     VkFence fence = VK_NULL_HANDLE;
     VkRenderPass renderPass = VK_NULL_HANDLE;
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
     VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
     VkDescriptorSet descriptorSet = VK_NULL_HANDLE;
-    VkShaderModule vert = VK_NULL_HANDLE, frag = VK_NULL_HANDLE;
+    VkDescriptorSetLayout textureSetLayout = VK_NULL_HANDLE;  // set 1: the combined image sampler
+    std::vector<VkDescriptorPool> texturePools;               // 64 sets each, added when full
+    uint32_t texturePoolUsed = 0;
+    float maxPointSize = 1.0f, minLineWidth = 1.0f, maxLineWidth = 1.0f;
+    VkShaderModule vert[shaders::kFFVariantCount] = {}, frag[shaders::kFFVariantCount] = {};  // by FFVariant bits
     int positionForm = 0;  // ff.vert specialisation constant 0
 
     // target, recreated on size change
@@ -144,6 +198,11 @@ struct VkBackend::Impl {
 
     std::unordered_map<core::MeshId, MeshGpu> meshes;
     std::map<PipelineKey, VkPipeline> pipelines;
+    std::unordered_map<std::uint64_t, TextureGpu> textures;  // by core::Texture::id (0: see tempTextures)
+    std::vector<TextureGpu> tempTextures;                    // textures without an id, freed after the next wait
+    std::map<SamplerKey, VkSampler> samplers;
+    std::map<std::pair<VkImageView, VkSampler>, VkDescriptorSet> textureSets;
+    TextureGpu dummyTexture;                                 // bound for untextured draws (1x1 white)
 
     std::vector<std::string> messages;
     core::Trace* trace = nullptr;
@@ -193,6 +252,14 @@ struct VkBackend::Impl {
         b = Buffer{};
     }
 
+    void destroyTexture(TextureGpu& t) {
+        if (!device) return;
+        if (t.view) vkDestroyImageView(device, t.view, nullptr);
+        if (t.image) vkDestroyImage(device, t.image, nullptr);
+        if (t.memory) vkFreeMemory(device, t.memory, nullptr);
+        t = TextureGpu{};
+    }
+
     void destroyTarget() {
         if (!device) return;
         if (framebuffer) vkDestroyFramebuffer(device, framebuffer, nullptr);
@@ -216,14 +283,24 @@ struct VkBackend::Impl {
             for (auto& [key, p] : pipelines) vkDestroyPipeline(device, p, nullptr);
             pipelines.clear();
             for (auto& [id, m] : meshes) {
-                destroyBuffer(m.positions); destroyBuffer(m.normals); destroyBuffer(m.colors);
+                destroyBuffer(m.positions); destroyBuffer(m.normals); destroyBuffer(m.colors); destroyBuffer(m.texcoords);
                 for (auto& [k, l] : m.lists) destroyBuffer(l.first);
             }
             meshes.clear();
             destroyBuffer(uniforms);
             destroyTarget();
-            if (vert) vkDestroyShaderModule(device, vert, nullptr);
-            if (frag) vkDestroyShaderModule(device, frag, nullptr);
+            for (auto& [id, t] : textures) destroyTexture(t);
+            textures.clear();
+            for (TextureGpu& t : tempTextures) destroyTexture(t);
+            tempTextures.clear();
+            destroyTexture(dummyTexture);
+            for (auto& [k, smp] : samplers) vkDestroySampler(device, smp, nullptr);
+            samplers.clear();
+            for (VkDescriptorPool pool : texturePools) vkDestroyDescriptorPool(device, pool, nullptr);
+            texturePools.clear();
+            if (textureSetLayout) vkDestroyDescriptorSetLayout(device, textureSetLayout, nullptr);
+            for (VkShaderModule m : vert) if (m) vkDestroyShaderModule(device, m, nullptr);
+            for (VkShaderModule m : frag) if (m) vkDestroyShaderModule(device, m, nullptr);
             if (descriptorPool) vkDestroyDescriptorPool(device, descriptorPool, nullptr);
             if (pipelineLayout) vkDestroyPipelineLayout(device, pipelineLayout, nullptr);
             if (setLayout) vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
@@ -261,6 +338,8 @@ struct VkBackend::Impl {
     Status ensureTarget(int w, int h);
     Status ensureMesh(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu*& gpu, const std::pair<Buffer, PrimitiveList>*& list);
     Status pipeline(const PipelineKey& key, VkPipeline& out);
+    Status uploadTexture(int w, int h, const std::uint8_t* rgba, TextureGpu& out);
+    Status textureSet(const core::Draw* d, VkDescriptorSet& out);
     Status drawFrame(const core::Frame& frame);
     Status readback(core::Image& out);
 };
@@ -339,7 +418,8 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
         driverInfo = dp.driverInfo;
     }
 
-    // --- 3. device: graphics queue; provoking vertex LAST, depth clip control, Bresenham lines ---
+    // --- 3. device: graphics queue; provoking vertex LAST, depth clip control, Bresenham lines;
+    //        large points, wide lines, non-solid fill ---
     uint32_t extCount = 0;
     vkEnumerateDeviceExtensionProperties(physical, nullptr, &extCount, nullptr);
     std::vector<VkExtensionProperties> exts(extCount);
@@ -360,6 +440,13 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     if (!pvF.provokingVertexLast) return Status::error("backend_vk: VK_EXT_provoking_vertex without provokingVertexLast");
     if (!dccF.depthClipControl) return Status::error("backend_vk: VK_EXT_depth_clip_control without depthClipControl");
     if (!lrF.bresenhamLines) return Status::error("backend_vk: VK_EXT_line_rasterization without bresenhamLines");
+    // Legacy GL state: glPointSize > 1, glLineWidth > 1, glPolygonMode GL_LINE / GL_POINT.
+    if (!f2.features.largePoints) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks the largePoints feature (glPointSize)");
+    if (!f2.features.wideLines) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks the wideLines feature (glLineWidth)");
+    if (!f2.features.fillModeNonSolid) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks fillModeNonSolid (glPolygonMode)");
+    maxPointSize = props.limits.pointSizeRange[1];
+    minLineWidth = props.limits.lineWidthRange[0];
+    maxLineWidth = props.limits.lineWidthRange[1];
 
     uint32_t qfCount = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical, &qfCount, nullptr);
@@ -380,6 +467,9 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     dccOn.pNext = &lrOn;
     VkPhysicalDeviceFeatures2 on{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     on.pNext = &pvOn;
+    on.features.largePoints = VK_TRUE;
+    on.features.wideLines = VK_TRUE;
+    on.features.fillModeNonSolid = VK_TRUE;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     qci.queueFamilyIndex = queueFamily;
@@ -403,7 +493,7 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
         return Status::error("backend_vk: VK_FORMAT_D24_UNORM_S8_UINT is not a depth attachment on this device");
 
-    // --- 5. command pool, command buffer, fence ---
+    // --- 5. command pool, command buffers (frame, readback, uploads), fence ---
     VkCommandPoolCreateInfo cpi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     cpi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     cpi.queueFamilyIndex = queueFamily;
@@ -413,6 +503,8 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     cbi.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     cbi.commandBufferCount = 1;
     VK_TRY(vkAllocateCommandBuffers(device, &cbi, &cmd));
+    VK_TRY(vkAllocateCommandBuffers(device, &cbi, &readCmd));
+    VK_TRY(vkAllocateCommandBuffers(device, &cbi, &uploadCmd));
     VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VK_TRY(vkCreateFence(device, &fci, nullptr, &fence));
 
@@ -460,7 +552,8 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     rpi.pDependencies = deps;
     VK_TRY(vkCreateRenderPass(device, &rpi, nullptr, &renderPass));
 
-    // --- 7. descriptors: one dynamic uniform buffer (FFUniforms per draw), shaders ---
+    // --- 7. descriptors: set 0 one dynamic uniform buffer (FFUniforms per draw), set 1 the texture
+    //        (a combined image sampler per texture and sampler), shaders ---
     VkDescriptorSetLayoutBinding bind{};
     bind.binding = 0;
     bind.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
@@ -470,9 +563,17 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     dsl.bindingCount = 1;
     dsl.pBindings = &bind;
     VK_TRY(vkCreateDescriptorSetLayout(device, &dsl, nullptr, &setLayout));
+    VkDescriptorSetLayoutBinding texBind{};
+    texBind.binding = 0;
+    texBind.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    texBind.descriptorCount = 1;
+    texBind.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+    dsl.pBindings = &texBind;
+    VK_TRY(vkCreateDescriptorSetLayout(device, &dsl, nullptr, &textureSetLayout));
+    const VkDescriptorSetLayout setLayouts[2] = {setLayout, textureSetLayout};
     VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    pli.setLayoutCount = 1;
-    pli.pSetLayouts = &setLayout;
+    pli.setLayoutCount = 2;
+    pli.pSetLayouts = setLayouts;
     VK_TRY(vkCreatePipelineLayout(device, &pli, nullptr, &pipelineLayout));
     VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -495,9 +596,13 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
         VK_TRY(vkCreateShaderModule(device, &smi, nullptr, &out));
         return {};
     };
-    LOCKSTEP_TRY(module(shaders::ffVertSpirv(), vert));
-    LOCKSTEP_TRY(module(shaders::ffFragSpirv(), frag));
+    for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) {
+        LOCKSTEP_TRY(module(shaders::ffVertSpirv(v), vert[v]));
+        LOCKSTEP_TRY(module(shaders::ffFragSpirv(v), frag[v]));
+    }
     if (const char* env = std::getenv("LOCKSTEP_VK_POSITION_FORM")) positionForm = std::atoi(env);  // experiments only
+    const std::uint8_t white[4] = {255, 255, 255, 255};
+    LOCKSTEP_TRY(uploadTexture(1, 1, white, dummyTexture));
     return {};
 }
 
@@ -566,15 +671,20 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool index
             return Status::error("backend_vk: mesh '" + mesh.name + "' has " + std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) + " positions");
         if (!mesh.colors.empty() && mesh.colors.size() != n)
             return Status::error("backend_vk: mesh '" + mesh.name + "' has " + std::to_string(mesh.colors.size()) + " colours for " + std::to_string(n) + " positions");
+        if (!mesh.texcoords.empty() && mesh.texcoords.size() != n)
+            return Status::error("backend_vk: mesh '" + mesh.name + "' has " + std::to_string(mesh.texcoords.size()) + " texcoords for " + std::to_string(n) + " positions");
         for (std::uint32_t i : mesh.indices)
             if (i >= n) return Status::error("backend_vk: mesh '" + mesh.name + "' index " + std::to_string(i) + " out of range");
         MeshGpu m;
-        // Missing arrays take GL's current values: normal (0,0,1); colours are then ignored by the shader.
+        // Missing arrays take GL's current values: normal (0,0,1), texcoord (0,0) (backend_gl sets
+        // it for textured draws); colours are then ignored by the shader.
         std::vector<glm::vec3> normals = mesh.normals.empty() ? std::vector<glm::vec3>(n, glm::vec3(0, 0, 1)) : mesh.normals;
         std::vector<glm::vec4> colors = mesh.colors.empty() ? std::vector<glm::vec4>(n, glm::vec4(1.0f)) : mesh.colors;
+        std::vector<glm::vec2> texcoords = mesh.texcoords.empty() ? std::vector<glm::vec2>(n, glm::vec2(0.0f)) : mesh.texcoords;
         LOCKSTEP_TRY(uploadArray(mesh.positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.positions, "positions"));
         LOCKSTEP_TRY(uploadArray(normals, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.normals, "normals"));
         LOCKSTEP_TRY(uploadArray(colors, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.colors, "colours"));
+        LOCKSTEP_TRY(uploadArray(texcoords, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.texcoords, "texcoords"));
         it = meshes.emplace(mesh.id, std::move(m)).first;
     }
     gpu = &it->second;
@@ -591,37 +701,195 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool index
 }
 
 // ---------------------------------------------------------------------------------------------
+// A w x h R8G8B8A8_UNORM image (GL_RGBA8), one level, filled through a staging buffer and left in
+// SHADER_READ_ONLY_OPTIMAL. Submits on uploadCmd and waits: textures are uploaded once per id.
+Status VkBackend::Impl::uploadTexture(int w, int h, const std::uint8_t* rgba, TextureGpu& out) {
+    VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    ii.imageType = VK_IMAGE_TYPE_2D;
+    ii.format = VK_FORMAT_R8G8B8A8_UNORM;
+    ii.extent = {uint32_t(w), uint32_t(h), 1};
+    ii.mipLevels = 1;  // GL side: no mipmaps
+    ii.arrayLayers = 1;
+    ii.samples = VK_SAMPLE_COUNT_1_BIT;
+    ii.tiling = VK_IMAGE_TILING_OPTIMAL;
+    ii.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VK_TRY(vkCreateImage(device, &ii, nullptr, &out.image));
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device, out.image, &req);
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (ai.memoryTypeIndex == UINT32_MAX) ai.memoryTypeIndex = memoryType(req.memoryTypeBits, 0);
+    VK_TRY(vkAllocateMemory(device, &ai, nullptr, &out.memory));
+    VK_TRY(vkBindImageMemory(device, out.image, out.memory, 0));
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = out.image;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = VK_FORMAT_R8G8B8A8_UNORM;
+    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VK_TRY(vkCreateImageView(device, &vi, nullptr, &out.view));
+
+    Buffer staging;
+    LOCKSTEP_TRY(createBuffer(VkDeviceSize(w) * VkDeviceSize(h) * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, staging, "texture staging"));
+    std::memcpy(staging.mapped, rgba, std::size_t(w) * std::size_t(h) * 4);  // row 0 = t 0, as glTexImage2D
+    VK_TRY(vkResetCommandBuffer(uploadCmd, 0));
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_TRY(vkBeginCommandBuffer(uploadCmd, &bi));
+    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    b.srcAccessMask = 0;
+    b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = out.image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(uploadCmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {uint32_t(w), uint32_t(h), 1};
+    vkCmdCopyBufferToImage(uploadCmd, staging.buffer, out.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    vkCmdPipelineBarrier(uploadCmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
+    VK_TRY(vkEndCommandBuffer(uploadCmd));
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &uploadCmd;
+    VK_TRY(vkResetFences(device, 1, &fence));
+    VK_TRY(vkQueueSubmit(queue, 1, &si, fence));
+    VK_TRY(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    destroyBuffer(staging);
+    return {};
+}
+
+// The set-1 descriptor of a draw: its texture with the sampler of its filter/wrap combination, or
+// the dummy texture for untextured draws (the shaders never read it then). Cached per (view, sampler).
+Status VkBackend::Impl::textureSet(const core::Draw* d, VkDescriptorSet& out) {
+    const core::Texture* t = d ? d->texture.get() : nullptr;
+    VkImageView view = dummyTexture.view;
+    if (t) {
+        const std::string what = "draw '" + d->name + "': texture '" + t->name + "'";
+        if (t->width <= 0 || t->height <= 0 || t->rgba.size() != std::size_t(t->width) * std::size_t(t->height) * 4)
+            return Status::error("backend_vk: " + what + " is " + std::to_string(t->width) + "x" + std::to_string(t->height) +
+                                 " with " + std::to_string(t->rgba.size()) + " bytes (need width * height * 4)");
+        if (uint32_t(t->width) > props.limits.maxImageDimension2D || uint32_t(t->height) > props.limits.maxImageDimension2D)
+            return Status::error("backend_vk: " + what + " exceeds maxImageDimension2D " + std::to_string(props.limits.maxImageDimension2D));
+        TextureGpu* gpu = nullptr;
+        if (t->id != 0) {
+            auto it = textures.find(t->id);
+            if (it == textures.end()) {
+                TextureGpu g;
+                Status s = uploadTexture(t->width, t->height, t->rgba.data(), g);
+                if (!s) { destroyTexture(g); return Status::error(s.message() + " (" + what + ")"); }
+                it = textures.emplace(t->id, g).first;
+            }
+            gpu = &it->second;
+        } else {
+            tempTextures.emplace_back();
+            Status s = uploadTexture(t->width, t->height, t->rgba.data(), tempTextures.back());
+            if (!s) return Status::error(s.message() + " (" + what + ")");
+            gpu = &tempTextures.back();
+        }
+        view = gpu->view;
+    }
+    const SamplerKey sk = t ? SamplerKey{t->minFilter, t->magFilter, t->wrapS, t->wrapT}
+                            : SamplerKey{core::Texture::Filter::Nearest, core::Texture::Filter::Nearest, core::Texture::Wrap::Repeat, core::Texture::Wrap::Repeat};
+    auto sit = samplers.find(sk);
+    if (sit == samplers.end()) {
+        // GL's sampler state for a texture without mipmaps, as st/mesa hands it to llvmpipe:
+        // normalised coordinates, no anisotropy or compare, LOD range [0, 1000] (GL's default
+        // MAX_LOD; the one-level image selects level 0), r clamped. maxLod must not be 0: the
+        // clamped LOD then always selects magFilter, and a minified texture with min LINEAR / mag
+        // NEAREST differed from GL in 4839 of 4841 pixels (measured).
+        VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+        sci.minFilter = vkFilter(std::get<0>(sk));
+        sci.magFilter = vkFilter(std::get<1>(sk));
+        sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        sci.addressModeU = vkWrap(std::get<2>(sk));
+        sci.addressModeV = vkWrap(std::get<3>(sk));
+        sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        sci.minLod = 0.0f;
+        sci.maxLod = kSamplerMaxLod;
+        sci.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+        sci.unnormalizedCoordinates = VK_FALSE;
+        VkSampler smp = VK_NULL_HANDLE;
+        VK_TRY(vkCreateSampler(device, &sci, nullptr, &smp));
+        sit = samplers.emplace(sk, smp).first;
+    }
+    const auto setKey = std::make_pair(view, sit->second);
+    auto dit = textureSets.find(setKey);
+    if (dit != textureSets.end()) { out = dit->second; return {}; }
+    if (texturePools.empty() || texturePoolUsed == 64) {
+        VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 64};
+        VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        dpi.maxSets = 64;
+        dpi.poolSizeCount = 1;
+        dpi.pPoolSizes = &ps;
+        VkDescriptorPool pool = VK_NULL_HANDLE;
+        VK_TRY(vkCreateDescriptorPool(device, &dpi, nullptr, &pool));
+        texturePools.push_back(pool);
+        texturePoolUsed = 0;
+    }
+    VkDescriptorSetAllocateInfo dsa{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    dsa.descriptorPool = texturePools.back();
+    dsa.descriptorSetCount = 1;
+    dsa.pSetLayouts = &textureSetLayout;
+    VK_TRY(vkAllocateDescriptorSets(device, &dsa, &out));
+    ++texturePoolUsed;
+    VkDescriptorImageInfo dii{sit->second, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = out;
+    w.dstBinding = 0;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = &dii;
+    vkUpdateDescriptorSets(device, 1, &w, 0, nullptr);
+    if (t && t->id == 0) return {};  // a temporary view: not cached
+    textureSets.emplace(setKey, out);
+    return {};
+}
+
+// ---------------------------------------------------------------------------------------------
 Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     auto it = pipelines.find(key);
     if (it != pipelines.end()) { out = it->second; return {}; }
-    // --- 9. graphics pipeline for one render-state key (created lazily, cached) ---
-    VkSpecializationMapEntry vEntry{0, 0, sizeof(int32_t)};
-    int32_t vData = positionForm;
-    VkSpecializationInfo vSpec{1, &vEntry, sizeof(vData), &vData};
-    VkSpecializationMapEntry fEntry{1, 0, sizeof(VkBool32)};
-    VkBool32 fData = key.flat ? VK_TRUE : VK_FALSE;
-    VkSpecializationInfo fSpec{1, &fEntry, sizeof(fData), &fData};
+    // --- 9. graphics pipeline for one render-state key (created lazily, cached): fixed state plus
+    //        the shaders' specialisation constants (Mesa's fixed-function program key) ---
+    static const uint32_t vertexIds[kSpecVertexCount] = {0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 21, 22, 23};
+    static const uint32_t fragmentIds[kSpecCount - kSpecVertexCount] = {30, 31, 32};
+    VkSpecializationMapEntry vEntries[kSpecVertexCount], fEntries[kSpecCount - kSpecVertexCount];
+    for (int i = 0; i < kSpecVertexCount; ++i) vEntries[i] = {vertexIds[i], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
+    for (int i = kSpecVertexCount; i < kSpecCount; ++i)
+        fEntries[i - kSpecVertexCount] = {fragmentIds[i - kSpecVertexCount], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
+    VkSpecializationInfo vSpec{uint32_t(kSpecVertexCount), vEntries, sizeof(SpecData), key.spec.data()};
+    VkSpecializationInfo fSpec{uint32_t(kSpecCount - kSpecVertexCount), fEntries, sizeof(SpecData), key.spec.data()};
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vert;
+    stages[0].module = vert[key.variant];
     stages[0].pName = "main";
     stages[0].pSpecializationInfo = &vSpec;
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = frag;
+    stages[1].module = frag[key.variant];
     stages[1].pName = "main";
     stages[1].pSpecializationInfo = &fSpec;
 
-    VkVertexInputBindingDescription bindings[3] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+    VkVertexInputBindingDescription bindings[4] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
                                                    {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
-                                                   {2, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX}};
-    VkVertexInputAttributeDescription attrs[3] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+                                                   {2, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {3, sizeof(glm::vec2), VK_VERTEX_INPUT_RATE_VERTEX}};
+    VkVertexInputAttributeDescription attrs[4] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
                                                   {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                                                  {2, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
+                                                  {2, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+                                                  {3, 3, VK_FORMAT_R32G32_SFLOAT, 0}};
     VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vin.vertexBindingDescriptionCount = 3;
+    vin.vertexBindingDescriptionCount = 4;
     vin.pVertexBindingDescriptions = bindings;
-    vin.vertexAttributeDescriptionCount = 3;
+    vin.vertexAttributeDescriptionCount = 4;
     vin.pVertexAttributeDescriptions = attrs;
     VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     ia.topology = vkTopology(key.topology);
@@ -640,11 +908,12 @@ Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     pv.pNext = &line;
     VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     rs.pNext = &pv;
-    rs.polygonMode = VK_POLYGON_MODE_FILL;
+    rs.polygonMode = vkPolygonMode(key.polygonMode);
     rs.cullMode = cullMode(key.cull);
     // Positive viewport height keeps GL's window orientation in memory, which flips the apparent winding.
     rs.frontFace = key.frontFace == core::FrontFace::CCW ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    rs.lineWidth = 1.0f;
+    rs.lineWidth = key.lineWidth;
+    rs.depthBiasEnable = key.depthBias ? VK_TRUE : VK_FALSE;  // factors: vkCmdSetDepthBias per draw
 
     VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
@@ -661,9 +930,9 @@ Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     cbs.attachmentCount = 1;
     cbs.pAttachments = &cb;
-    VkDynamicState dyn[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkDynamicState dyn[3] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_DEPTH_BIAS};
     VkPipelineDynamicStateCreateInfo dys{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dys.dynamicStateCount = 2;
+    dys.dynamicStateCount = key.depthBias ? 3 : 2;
     dys.pDynamicStates = dyn;
 
     VkGraphicsPipelineCreateInfo gpi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
@@ -685,18 +954,61 @@ Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     return {};
 }
 
+// The specialisation constants for one draw, read off the same FFUniforms the shaders get, so the
+// key and the constants cannot disagree. State the shaders do not use is zeroed (fewer pipelines).
+static SpecData specFor(const core::FFUniforms& u, const core::Draw& d, int positionForm, bool textureMatrix, int pointSize, bool polygonPoints) {
+    SpecData k{};
+    const int fl = u.flags.x;
+    const bool lit = (fl & core::kFFLighting) != 0;
+    k[kSpecPositionForm] = positionForm;
+    k[kSpecLit] = lit;
+    if (lit) {
+        k[kSpecNumLights] = u.flags.y;
+        for (int i = 0; i < u.flags.y && i < core::kFFMaxLights; ++i) k[kSpecKind0 + i] = u.lights[i].kind.x;
+        k[kSpecEye] = (fl & core::kFFEyeSpace) != 0;
+        k[kSpecTwoSide] = (fl & core::kFFTwoSide) != 0;
+        k[kSpecLocalViewer] = (fl & core::kFFLocalViewer) != 0;
+        k[kSpecNormalize] = (fl & core::kFFNormalize) != 0;
+        k[kSpecRescale] = (fl & core::kFFRescale) != 0;
+        k[kSpecShininessZero] = (fl & core::kFFShininessZero) != 0;
+    } else {
+        k[kSpecVertexColor] = (fl & core::kFFVertexColor) != 0;
+        k[kSpecCurrentColor] = !k[kSpecVertexColor];
+    }
+    k[kSpecTexMatrix] = d.texture != nullptr && textureMatrix;
+    k[kSpecPointSize] = pointSize;
+    k[kSpecPolygonPoints] = pointSize > 0 && polygonPoints;
+    k[kSpecAlphaFunc] = d.state.alphaTest ? int(d.state.alphaFunc) : -1;
+    k[kSpecTexEnv] = d.texture ? int(d.texEnv) : 0;
+    return k;
+}
+
+// The interface variant: flat colours, a back colour (two-sided lighting), a texture coordinate.
+static unsigned variantFor(const core::FFUniforms& u, const core::Draw& d) {
+    unsigned v = 0;
+    if (d.state.shadeModel == core::ShadeModel::Flat) v |= shaders::kFFVariantFlat;
+    if ((u.flags.x & core::kFFLighting) && (u.flags.x & core::kFFTwoSide)) v |= shaders::kFFVariantTwoSide;
+    if (d.texture) v |= shaders::kFFVariantTextured;
+    return v;
+}
+
 // ---------------------------------------------------------------------------------------------
 Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
-    // Refuse what is not emulated yet, before touching anything.
-    for (const core::Draw& d : frame.draws) {
+    // Check what cannot be drawn, before touching anything.
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        const core::Draw& d = frame.draws[i];
         const core::RenderState& s = d.state;
-        if (!d.mesh) return Status::error("backend_vk: draw '" + d.name + "' has no mesh");
-        if (s.pointSize != 1.0f) return Status::error("backend_vk: draw '" + d.name + "': point size " + std::to_string(s.pointSize) + " not supported yet");
-        if (s.lineWidth != 1.0f) return Status::error("backend_vk: draw '" + d.name + "': line width " + std::to_string(s.lineWidth) + " not supported yet");
-        if (s.polygonFront != core::PolygonMode::Fill || s.polygonBack != core::PolygonMode::Fill)
-            return Status::error("backend_vk: draw '" + d.name + "': glPolygonMode other than GL_FILL not supported yet");
+        const std::string label = "backend_vk: draw " + std::to_string(i) + " '" + d.name + "'";
+        if (!d.mesh) return Status::error(label + " has no mesh");
+        if (!(s.pointSize >= 1.0f) || float(core::ffLegacyPointSize(s.pointSize)) > maxPointSize)
+            return Status::error(label + ": point size " + std::to_string(s.pointSize) + " outside 1.." + std::to_string(maxPointSize) + " (pointSizeRange)");
+        if (!(s.lineWidth >= minLineWidth && s.lineWidth <= maxLineWidth))
+            return Status::error(label + ": line width " + std::to_string(s.lineWidth) + " outside " + std::to_string(minLineWidth) + ".." +
+                                 std::to_string(maxLineWidth) + " (lineWidthRange)");
     }
     LOCKSTEP_TRY(ensureTarget(frame.width, frame.height));
+    for (TextureGpu& t : tempTextures) destroyTexture(t);  // the previous frame has been waited for
+    tempTextures.clear();
 
     // Per-draw constants, laid out at aligned offsets in one host-visible buffer.
     const VkDeviceSize need = uniformStride * std::max<std::size_t>(frame.draws.size(), 1);
@@ -713,30 +1025,70 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         vkUpdateDescriptorSets(device, 1, &w, 0, nullptr);
     }
 
-    struct Recorded { VkPipeline pipeline; const MeshGpu* mesh; const std::pair<Buffer, PrimitiveList>* list; uint32_t offset; };
+    // One recorded draw per GL draw, two when glPolygonMode differs between front and back faces
+    // (one pipeline has one polygon mode: front faces with the back culled, then back faces with
+    // the front culled).
+    struct Recorded {
+        std::size_t draw;
+        VkPipeline pipeline;
+        const MeshGpu* mesh;
+        const std::pair<Buffer, PrimitiveList>* list;
+        uint32_t offset;
+        VkDescriptorSet textureSet;
+        float biasUnits, biasFactor;
+        const char* pass;
+    };
     std::vector<Recorded> recs;
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
         const core::Draw& d = frame.draws[i];
-        const bool flat = d.state.shadeModel == core::ShadeModel::Flat;
-        const bool indexedPath = d.submission == core::Submission::DrawElements ||
-                                 d.submission == core::Submission::ArrayElement ||
-                                 (d.submission == core::Submission::BufferObject && !d.mesh->indices.empty());
+        const core::RenderState& st = d.state;
+        const bool flat = st.shadeModel == core::ShadeModel::Flat;
+        // GL reaches glDrawElements (llvmpipe's indexed split of quads) only for an indexed mesh
+        // drawn by glDrawElements, glDrawArrays (which backend_gl turns into glDrawElements for
+        // indexed meshes) or buffer objects; immediate mode and glArrayElement go through Mesa's
+        // immediate-mode path as a plain vertex stream, and non-indexed meshes use glDrawArrays.
+        const bool indexedPath = !d.mesh->indices.empty() && d.submission != core::Submission::Immediate &&
+                                 d.submission != core::Submission::ArrayElement;
         MeshGpu* gpu = nullptr;
         const std::pair<Buffer, PrimitiveList>* list = nullptr;
         LOCKSTEP_TRY(ensureMesh(*d.mesh, flat, indexedPath, gpu, list));
-        PipelineKey key{list->second.topology, d.state.cull, d.state.frontFace, d.state.depthTest, d.state.depthMask,
-                        d.state.depthFunc, d.state.blend, d.state.blendSrc, d.state.blendDst, flat};
-        if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
-        if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
-        VkPipeline p = VK_NULL_HANDLE;
-        LOCKSTEP_TRY(pipeline(key, p));
+        VkDescriptorSet texSet = VK_NULL_HANDLE;
+        LOCKSTEP_TRY(textureSet(&d, texSet));
         const core::FFUniforms u = core::ffUniforms(frame, d);
         const uint32_t offset = uint32_t(uniformStride * i);
         std::memcpy(static_cast<char*>(uniforms.mapped) + offset, &u, sizeof(u));
-        recs.push_back({p, gpu, list, offset});
+
+        const Topology topo = list->second.topology;
+        const bool points = isPointTopology(topo), lines = isLineTopology(topo), polygons = !points && !lines;
+        struct Pass { core::PolygonMode mode; core::CullMode cull; const char* name; };
+        std::vector<Pass> passes;
+        if (!polygons || st.polygonFront == st.polygonBack) {
+            passes.push_back({polygons ? st.polygonFront : core::PolygonMode::Fill, st.cull, ""});
+        } else {
+            const bool frontCulled = st.cull == core::CullMode::Front || st.cull == core::CullMode::FrontAndBack;
+            const bool backCulled = st.cull == core::CullMode::Back || st.cull == core::CullMode::FrontAndBack;
+            if (!frontCulled) passes.push_back({st.polygonFront, core::CullMode::Back, " (front faces)"});
+            if (!backCulled) passes.push_back({st.polygonBack, core::CullMode::Front, " (back faces)"});
+        }
+        for (const Pass& pass : passes) {
+            const bool pointRaster = points || (polygons && pass.mode == core::PolygonMode::Point);
+            const bool lineRaster = lines || (polygons && pass.mode == core::PolygonMode::Line);
+            // GL offsets polygons only, by the mode they are rasterised in.
+            const bool bias = polygons && ((pass.mode == core::PolygonMode::Fill && st.polygonOffsetFill) ||
+                                           (pass.mode == core::PolygonMode::Line && st.polygonOffsetLine) ||
+                                           (pass.mode == core::PolygonMode::Point && st.polygonOffsetPoint));
+            PipelineKey key{topo, pass.cull, st.frontFace, st.depthTest, st.depthMask, st.depthFunc, st.blend, st.blendSrc, st.blendDst,
+                            pass.mode, lineRaster ? st.lineWidth : 1.0f, bias, variantFor(u, d),
+                            specFor(u, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? core::ffLegacyPointSize(st.pointSize) : 0, polygons)};
+            if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
+            if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
+            VkPipeline p = VK_NULL_HANDLE;
+            LOCKSTEP_TRY(pipeline(key, p));
+            recs.push_back({i, p, gpu, list, offset, texSet, bias ? st.polygonOffsetUnits : 0.0f, bias ? st.polygonOffsetFactor : 0.0f, pass.name});
+        }
     }
 
-    // --- 10. record: clear, draws, then copy colour and depth into host-visible buffers ---
+    // --- 10. record: clear, draws ---
     VK_TRY(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -770,20 +1122,29 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         log("vkCmdSetScissor(0, 0, " + std::to_string(width) + ", " + std::to_string(height) + ")");
     }
     VkPipeline bound = VK_NULL_HANDLE;
-    for (std::size_t i = 0; i < recs.size(); ++i) {
-        const Recorded& r = recs[i];
+    for (const Recorded& r : recs) {
+        const core::Draw& d = frame.draws[r.draw];
         if (r.list->second.indices.empty()) continue;
         if (r.pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline);
-            log("vkCmdBindPipeline(GRAPHICS, pipeline for '" + frame.draws[i].name + "')");
+            log("vkCmdBindPipeline(GRAPHICS, pipeline for '" + d.name + "'" + r.pass + ")");
             bound = r.pipeline;
         }
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 1, &descriptorSet, 1, &r.offset);
-        log("vkCmdBindDescriptorSets(GRAPHICS, set 0, dynamic offset " + std::to_string(r.offset) + ")");
-        VkBuffer vbs[3] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer};
-        VkDeviceSize offs[3] = {0, 0, 0};
-        vkCmdBindVertexBuffers(cmd, 0, 3, vbs, offs);
-        log("vkCmdBindVertexBuffers(0, 3: positions, normals, colours of '" + frame.draws[i].mesh->name + "')");
+        if (r.biasUnits != 0.0f || r.biasFactor != 0.0f || d.state.polygonOffsetFill || d.state.polygonOffsetLine || d.state.polygonOffsetPoint) {
+            // glPolygonOffset(factor, units): constant = units (lavapipe and llvmpipe scale units by
+            // the same depth-format rule), slope = factor.
+            vkCmdSetDepthBias(cmd, r.biasUnits, 0.0f, r.biasFactor);
+            std::ostringstream os;
+            os << "vkCmdSetDepthBias(" << r.biasUnits << ", 0, " << r.biasFactor << ")";
+            log(os.str());
+        }
+        const VkDescriptorSet sets[2] = {descriptorSet, r.textureSet};
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 2, sets, 1, &r.offset);
+        log("vkCmdBindDescriptorSets(GRAPHICS, sets 0-1, dynamic offset " + std::to_string(r.offset) + ")");
+        VkBuffer vbs[4] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer, r.mesh->texcoords.buffer};
+        VkDeviceSize offs[4] = {0, 0, 0, 0};
+        vkCmdBindVertexBuffers(cmd, 0, 4, vbs, offs);
+        log("vkCmdBindVertexBuffers(0, 4: positions, normals, colours, texcoords of '" + d.mesh->name + "')");
         vkCmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
         log("vkCmdBindIndexBuffer(UINT32)");
         const uint32_t count = uint32_t(r.list->second.indices.size());
@@ -792,31 +1153,10 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     }
     vkCmdEndRenderPass(cmd);
     log("vkCmdEndRenderPass()");
-
-    // The render pass leaves both images in TRANSFER_SRC_OPTIMAL (its final layouts + dependency).
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {uint32_t(width), uint32_t(height), 1};
-    vkCmdCopyImageToBuffer(cmd, colorImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colorReadback.buffer, 1, &region);
-    log("vkCmdCopyImageToBuffer(colour R8G8B8A8_UNORM -> host buffer)");
-    region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
-    vkCmdCopyImageToBuffer(cmd, depthImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depthReadback.buffer, 1, &region);
-    log("vkCmdCopyImageToBuffer(depth aspect D24 as X8_D24 words -> host buffer)");
-    VkBufferMemoryBarrier toHost[2]{};
-    for (int i = 0; i < 2; ++i) {
-        toHost[i].sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-        toHost[i].srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-        toHost[i].dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-        toHost[i].srcQueueFamilyIndex = toHost[i].dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        toHost[i].buffer = i == 0 ? colorReadback.buffer : depthReadback.buffer;
-        toHost[i].size = VK_WHOLE_SIZE;
-    }
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 2, toHost, 0, nullptr);
-    log("vkCmdPipelineBarrier(TRANSFER_WRITE -> HOST_READ on both readback buffers)");
     VK_TRY(vkEndCommandBuffer(cmd));
     log("vkEndCommandBuffer()");
 
-    // --- 11. submit and wait ---
+    // --- 11. submit and wait (the render pass leaves colour and depth in TRANSFER_SRC_OPTIMAL) ---
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     si.commandBufferCount = 1;
     si.pCommandBuffers = &cmd;
@@ -831,6 +1171,42 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
 
 Status VkBackend::Impl::readback(core::Image& out) {
     if (!haveFrame) return Status::error("backend_vk: readback() before a successful draw()");
+    // --- 12. readback: copy colour and depth into host-visible buffers (second command buffer) ---
+    VK_TRY(vkResetCommandBuffer(readCmd, 0));
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_TRY(vkBeginCommandBuffer(readCmd, &bi));
+    log("vkBeginCommandBuffer(ONE_TIME_SUBMIT) [readback]");
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {uint32_t(width), uint32_t(height), 1};
+    vkCmdCopyImageToBuffer(readCmd, colorImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colorReadback.buffer, 1, &region);
+    log("vkCmdCopyImageToBuffer(colour R8G8B8A8_UNORM -> host buffer)");
+    region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
+    vkCmdCopyImageToBuffer(readCmd, depthImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depthReadback.buffer, 1, &region);
+    log("vkCmdCopyImageToBuffer(depth aspect D24 as X8_D24 words -> host buffer)");
+    VkBufferMemoryBarrier toHost[2]{};
+    for (int i = 0; i < 2; ++i) {
+        toHost[i].sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+        toHost[i].srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        toHost[i].dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        toHost[i].srcQueueFamilyIndex = toHost[i].dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toHost[i].buffer = i == 0 ? colorReadback.buffer : depthReadback.buffer;
+        toHost[i].size = VK_WHOLE_SIZE;
+    }
+    vkCmdPipelineBarrier(readCmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 2, toHost, 0, nullptr);
+    log("vkCmdPipelineBarrier(TRANSFER_WRITE -> HOST_READ on both readback buffers)");
+    VK_TRY(vkEndCommandBuffer(readCmd));
+    log("vkEndCommandBuffer() [readback]");
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &readCmd;
+    VK_TRY(vkResetFences(device, 1, &fence));
+    VK_TRY(vkQueueSubmit(queue, 1, &si, fence));
+    log("vkQueueSubmit(1 command buffer, fence) [readback]");
+    VK_TRY(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    log("vkWaitForFences(fence) [readback]");
+
     out.resize(width, height);
     const auto* rgba = static_cast<const std::uint8_t*>(colorReadback.mapped);
     const auto* z = static_cast<const std::uint32_t*>(depthReadback.mapped);

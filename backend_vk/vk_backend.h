@@ -4,7 +4,10 @@
 // Conventions (DESIGN.md, measured against llvmpipe): positive viewport height, so Vulkan memory row 0
 // is GL window row 0 (the bottom row of the picture); GL_CCW front faces = VK_FRONT_FACE_CLOCKWISE;
 // VK_EXT_depth_clip_control negativeOneToOne for GL clip-space z; VK_EXT_provoking_vertex LAST;
-// VK_EXT_line_rasterization Bresenham lines. Nothing throws; every failure is a Status.
+// VK_EXT_line_rasterization Bresenham lines. Textures: one R8G8B8A8_UNORM image per Texture::id, a
+// sampler per filter/wrap combination. The shaders are specialised per fixed-function state key
+// (pipeline cache key = render state + ff.vert/ff.frag specialisation constants, see vk_backend.cpp).
+// Nothing throws; every failure is a Status.
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -27,9 +30,13 @@ public:
     ~VkBackend() override;
     std::string_view name() const override { return "vk"; }
     core::DeviceInfo device() const override;
-    // Records and submits one frame, waits for the fence. Unsupported state (point size != 1,
-    // line width != 1, polygon mode != fill) fails with "not supported yet" before anything is drawn.
+    // Records and submits one frame (render pass only), waits for the fence. A point size or line
+    // width outside the device's range fails before anything is drawn, naming the draw.
+    // glPolygonMode with different front and back modes is recorded as two draws (front faces with
+    // the back culled, then back faces with the front culled).
     core::Status draw(const core::Frame& frame) override;
+    // Records the image -> host buffer copies of colour and depth in a second command buffer,
+    // submits, waits, converts into `out` (as glReadPixels follows GL's glFinish).
     core::Status readback(core::Image& out) override;
 
     // When set, every vkCmd* / vkQueue* call made by draw() and readback() is appended as a line.

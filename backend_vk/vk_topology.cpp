@@ -19,7 +19,9 @@ PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedP
     // One GL quad (v0 v1 v2 v3 in GL's order); `last` is GL's provoking vertex, which is v3 for
     // GL_QUADS and the quad strip's 2i+3 (passed as v2 there).
     auto quad = [&](std::size_t v0, std::size_t v1, std::size_t v2, std::size_t v3, bool stripQuad) {
-        if (!flat && !indexedPath) {
+        if (!flat && !indexedPath && stripQuad) {  // draw module order: (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3)
+            tri(v3, v0, v2); tri(v0, v1, v2);
+        } else if (!flat && !indexedPath) {
             tri(v0, v1, v2); tri(v0, v2, v3);
         } else if (!stripQuad) {
             tri(v0, v1, v3); tri(v1, v2, v3);

@@ -6,7 +6,9 @@
 //   line loop   -> line list (i, i+1) ..., closing (n-1, 0)
 //   quads       -> (0,1,2),(0,2,3) for non-indexed smooth submissions; (0,1,3),(1,2,3) when indexed
 //                  or flat (measured on llvmpipe, see DESIGN.md)
-//   quad strip  -> each quad (2i, 2i+1, 2i+3, 2i+2) split like quads, flat keeps 2i+3 last
+//   quad strip  -> each quad (2i, 2i+1, 2i+3, 2i+2) split along 2i..2i+3, 2i+3 last in both triangles;
+//                  non-indexed smooth ones in the draw module's order (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3),
+//                  the others as (2i, 2i+1, 2i+3), (2i+2, 2i, 2i+3) (measured on llvmpipe)
 //   polygon     -> (i+1, i+2, 0): GL's provoking vertex for polygons is the first one
 #pragma once
 #include <cstdint>

@@ -5,6 +5,7 @@
 // (matrix flags, analyse_from_scratch) and src/mesa/main/ffvertex_prog.c (state key).
 #include "core/ff_lighting.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lockstep::core {
@@ -120,6 +121,12 @@ int ffAlphaRef8(float ref) {
     return int(std::nearbyint(c * 255.0f));  // default rounding mode: to nearest even
 }
 
+int ffLegacyPointSize(float size) {
+    const long fixed = std::lrint(size * 256.0f);                // subpixel_snap (util_iround)
+    const long width = (fixed + 256 / 2 - 1) & ~long(256 - 1);  // GL legacy points: whole pixels
+    return int(std::max(256L, width) >> 8);
+}
+
 FFUniforms ffUniforms(const Frame& frame, const Draw& draw) {
     return ffUniforms(frame, draw, drawMatrices(frame, draw));
 }
@@ -131,6 +138,10 @@ FFUniforms ffUniforms(const Frame& frame, const Draw& draw, const DrawMatrices& 
     u.modelview = dm.modelview;
     for (int r = 0; r < 3; ++r) u.normalRows[r] = glm::vec4(dm.normal[0][r], dm.normal[1][r], dm.normal[2][r], 0.0f);
     u.color = st.color;
+    u.texMatrix = matrixOf(frame.textureMatrix);
+    const Viewport vp = frame.effectiveViewport();
+    const float hw = float(vp.width) * 0.5f, hh = float(vp.height) * 0.5f;  // Mesa's _mesa_get_viewport_xform
+    u.viewport = glm::vec4(float(vp.x) + hw, float(vp.y) + hh, hw, hh);
 
     int flags = 0;
     if (st.lighting) flags |= kFFLighting;

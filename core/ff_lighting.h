@@ -59,6 +59,8 @@ struct FFUniforms {
     glm::vec4 params;             // x: front shininess, y: back shininess, z: normal scale, w: unused
     glm::ivec4 flags;             // x: FFFlag bits, y: number of lights, z: alpha func (CompareFunc), w: alpha ref (0..255)
     glm::vec4 color;              // glColor when lighting is off and the mesh has no colours
+    glm::mat4 texMatrix;          // GL_TEXTURE matrix (Frame::textureMatrix evaluated like Mesa's stack)
+    glm::vec4 viewport;           // viewport transform: xy translate, zw scale (window = ndc * scale + translate)
     FFLight lights[kFFMaxLights]; // enabled lights, compacted, in GL index order
 };
 
@@ -73,5 +75,9 @@ bool ffLengthPreserving(const Ops& ops);
 
 // Mesa's 8-bit alpha reference: roundEven(clamp(ref) * 255).
 int ffAlphaRef8(float ref);
+
+// llvmpipe's legacy (non-sprite) GL point size: the float size snapped to 1/256 and rounded to a
+// whole pixel, at least 1 (lp_setup_point.c).
+int ffLegacyPointSize(float size);
 
 }  // namespace lockstep::core

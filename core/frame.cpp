@@ -30,6 +30,11 @@ const char* submissionName(Submission s) {
     return "?";
 }
 
+std::shared_ptr<const Texture> finishTexture(Texture t) {
+    t.id = newMeshId();  // one id space for everything backends cache
+    return std::make_shared<const Texture>(std::move(t));
+}
+
 Light gl0() {
     Light l;
     l.enabled = true;

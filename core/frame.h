@@ -5,6 +5,7 @@
 // backend_vk evaluates the same ops with core's math. Defaults are GL's initial state.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,8 +76,25 @@ struct RenderState {  // per draw; defaults are the usual set-up of the manual (
     float pointSize = 1.0f;
     float lineWidth = 1.0f;
     PolygonMode polygonFront = PolygonMode::Fill, polygonBack = PolygonMode::Fill;
+    bool polygonOffsetFill = false, polygonOffsetLine = false, polygonOffsetPoint = false;
+    float polygonOffsetFactor = 0.0f, polygonOffsetUnits = 0.0f;  // glPolygonOffset
     glm::vec4 color{1.0f, 1.0f, 1.0f, 1.0f};  // glColor4f when the mesh has no colours
 };
+
+// A 2D texture (glTexImage2D with GL_RGBA / GL_UNSIGNED_BYTE). Row 0 is t = 0, as GL uploads it.
+struct Texture {
+    enum class Filter { Nearest, Linear };
+    enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+    std::uint64_t id = 0;            // unique per content; backends cache by it (see finishTexture)
+    std::string name;
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;  // width * height * 4
+    Filter minFilter = Filter::Linear, magFilter = Filter::Linear;  // no mipmaps
+    Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+};
+std::shared_ptr<const Texture> finishTexture(Texture t);  // assigns an id and freezes it
+
+enum class TexEnv { Modulate, Replace, Decal };  // glTexEnvi(GL_TEXTURE_ENV_MODE)
 
 // One level of the node chain: a node's local transform as ops.
 struct NodeXform {
@@ -91,6 +109,8 @@ struct Draw {
     Material front, back;                    // back is used only with two-sided lighting
     RenderState state;
     Submission submission = Submission::BufferObject;
+    std::shared_ptr<const Texture> texture;  // optional: GL_TEXTURE_2D enabled with it
+    TexEnv texEnv = TexEnv::Modulate;
 };
 
 struct Viewport { int x = 0, y = 0, width = 0, height = 0; };  // glViewport; 0x0 = whole target
@@ -103,6 +123,7 @@ struct Frame {
     double clearDepth = 1.0;
     Ops projection;                          // GL_PROJECTION ops from identity
     Ops view;                                // GL_MODELVIEW ops from identity: the camera [C]
+    Ops textureMatrix;                       // GL_TEXTURE ops from identity (applies to textured draws)
     LightModel lightModel;
     std::array<Light, 8> lights;
     std::vector<Draw> draws;                 // in submission order (transparent ones last, sorted)

@@ -42,11 +42,21 @@ Status writeWhole(const std::string& path, const std::vector<unsigned char>& byt
     return {};
 }
 
+std::vector<std::uint8_t> encodePng(int w, int h, int comp, const std::uint8_t* pixels) {
+    std::vector<unsigned char> bytes;
+    if (w <= 0 || h <= 0 || !stbi_write_png_to_func(appendBytes, &bytes, w, h, comp, pixels, w * comp)) bytes.clear();
+    return bytes;
+}
+
 Status writePng(const std::string& path, int w, int h, int comp, const std::uint8_t* pixels) {
     if (w <= 0 || h <= 0) return Status::error(path + ": empty image");
-    std::vector<unsigned char> bytes;
-    if (!stbi_write_png_to_func(appendBytes, &bytes, w, h, comp, pixels, w * comp))
-        return Status::error(path + ": PNG encoding failed");
+    const std::vector<unsigned char> bytes = encodePng(w, h, comp, pixels);
+    if (bytes.empty()) return Status::error(path + ": PNG encoding failed");
+    return writeWhole(path, bytes);
+}
+
+Status writeBytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    if (bytes.empty()) return Status::error(path + ": nothing to write (empty or mismatched images)");
     return writeWhole(path, bytes);
 }
 
@@ -160,21 +170,19 @@ std::string Comparison::summary() const {
     return s;
 }
 
-Status writeColorPng(const Image& im, const std::string& path) {
-    return writePng(path, im.width, im.height, 4, im.rgba.data());
-}
+std::vector<std::uint8_t> encodeColorPng(const Image& im) { return encodePng(im.width, im.height, 4, im.rgba.data()); }
 
-Status writeDepthPng(const Image& im, const std::string& path) {
+std::vector<std::uint8_t> encodeDepthPng(const Image& im) {
     std::vector<std::uint8_t> g(im.depth.size());
     for (std::size_t i = 0; i < g.size(); i++) {
         const float d = std::clamp(im.depth[i], 0.0f, 1.0f);
         g[i] = std::uint8_t(std::lround(d * 255.0f));
     }
-    return writePng(path, im.width, im.height, 1, g.data());
+    return encodePng(im.width, im.height, 1, g.data());
 }
 
-Status writeDiffPng(const Image& a, const Image& b, const std::string& path) {
-    if (!sameSize(a, b)) return Status::error(path + ": images differ in size");
+std::vector<std::uint8_t> encodeDiffPng(const Image& a, const Image& b) {
+    if (!sameSize(a, b)) return {};
     std::vector<std::uint8_t> out(a.rgba.size());
     for (std::size_t p = 0; p < a.rgba.size() / 4; p++) {
         for (int c = 0; c < 3; c++) out[p * 4 + c] = std::uint8_t(std::min(255, channelDiff(a, b, p, c) * 16));
@@ -182,11 +190,11 @@ Status writeDiffPng(const Image& a, const Image& b, const std::string& path) {
         for (int c = 0; c < 3; c++) out[p * 4 + c] = std::uint8_t(std::max<int>(out[p * 4 + c], std::min(255, da)));
         out[p * 4 + 3] = 255;
     }
-    return writePng(path, a.width, a.height, 4, out.data());
+    return encodePng(a.width, a.height, 4, out.data());
 }
 
-Status writeErrorMaskPng(const Image& a, const Image& b, const Tolerance& tol, const std::string& path) {
-    if (!sameSize(a, b)) return Status::error(path + ": images differ in size");
+std::vector<std::uint8_t> encodeErrorMaskPng(const Image& a, const Image& b, const Tolerance& tol) {
+    if (!sameSize(a, b)) return {};
     std::vector<std::uint8_t> out(a.rgba.size());
     for (int y = 0; y < a.height; y++)
         for (int x = 0; x < a.width; x++) {
@@ -198,7 +206,32 @@ Status writeErrorMaskPng(const Image& a, const Image& b, const Tolerance& tol, c
             else { o[0] = o[1] = o[2] = 128; }
             o[3] = 255;
         }
-    return writePng(path, a.width, a.height, 4, out.data());
+    return encodePng(a.width, a.height, 4, out.data());
+}
+
+Status writeColorPng(const Image& im, const std::string& path) { return writeBytes(path, encodeColorPng(im)); }
+Status writeDepthPng(const Image& im, const std::string& path) { return writeBytes(path, encodeDepthPng(im)); }
+Status writeDiffPng(const Image& a, const Image& b, const std::string& path) { return writeBytes(path, encodeDiffPng(a, b)); }
+Status writeErrorMaskPng(const Image& a, const Image& b, const Tolerance& tol, const std::string& path) {
+    return writeBytes(path, encodeErrorMaskPng(a, b, tol));
+}
+
+Status writeSideBySidePng(const Image& a, const Image& b, const std::string& path) {
+    if (!sameSize(a, b)) return Status::error(path + ": images differ in size");
+    const int gap = 4, w = a.width * 3 + gap * 2, h = a.height;
+    std::vector<std::uint8_t> out(std::size_t(w) * h * 4, 255);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < a.width; x++) {
+            const std::size_t p = std::size_t(y) * a.width + x;
+            std::uint8_t* ra = &out[(std::size_t(y) * w + x) * 4];
+            std::uint8_t* rb = &out[(std::size_t(y) * w + x + a.width + gap) * 4];
+            std::uint8_t* rd = &out[(std::size_t(y) * w + x + 2 * (a.width + gap)) * 4];
+            std::memcpy(ra, &a.rgba[p * 4], 4);
+            std::memcpy(rb, &b.rgba[p * 4], 4);
+            for (int c = 0; c < 3; c++) rd[c] = std::uint8_t(std::min(255, channelDiff(a, b, p, c) * 16));
+            ra[3] = rb[3] = rd[3] = 255;
+        }
+    return writePng(path, w, h, 4, out.data());
 }
 
 Status readColorPng(const std::string& path, Image& out) {

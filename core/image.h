@@ -52,6 +52,12 @@ struct Comparison {
 
 Comparison compare(const Image& a, const Image& b, const Tolerance& tol);
 
+// PNG bytes in memory (for reports that embed images). Empty on failure.
+std::vector<std::uint8_t> encodeColorPng(const Image& im);
+std::vector<std::uint8_t> encodeDepthPng(const Image& im);
+std::vector<std::uint8_t> encodeDiffPng(const Image& a, const Image& b);
+std::vector<std::uint8_t> encodeErrorMaskPng(const Image& a, const Image& b, const Tolerance& tol);
+
 // PNG output. Every writer writes to a temporary file and renames it: whole or not at all.
 Status writeColorPng(const Image& im, const std::string& path);
 Status writeDepthPng(const Image& im, const std::string& path);   // depth as greyscale, near = dark
@@ -59,6 +65,8 @@ Status writeDepthPng(const Image& im, const std::string& path);   // depth as gr
 Status writeDiffPng(const Image& a, const Image& b, const std::string& path);
 // Red where the pixel fails the tolerance, grey where it differs within tolerance, black where equal.
 Status writeErrorMaskPng(const Image& a, const Image& b, const Tolerance& tol, const std::string& path);
+// GL | VK | amplified diff, side by side with 4 px gaps, for people.
+Status writeSideBySidePng(const Image& a, const Image& b, const std::string& path);
 Status readColorPng(const std::string& path, Image& out);
 
 }  // namespace lockstep::core

@@ -40,6 +40,8 @@ void collect(const Node& n, const EvalContext& ctx, std::vector<NodeXform>& chai
         d.back = n.separateBack ? n.back : n.front;
         d.state = n.state;
         d.submission = n.submission;
+        d.texture = n.texture;
+        d.texEnv = n.texEnv;
         out.push_back(std::move(d));
     }
     for (const Node& c : n.children) collect(c, ctx, chain, out);
@@ -70,7 +72,7 @@ Frame evaluate(const Scene& scene, double time, const ControlValues& values, int
     f.width = width;
     f.height = height;
     f.clearColor = scene.clearColor;
-    const Camera& cam = scene.camera;
+    const Camera cam = scene.cameraDriver ? scene.cameraDriver(scene, ctx) : scene.camera;
     f.projection = {Op::perspective(cam.fovy, double(width) / double(height), cam.zNear, cam.zFar)};
     f.view = {Op::lookAt(cam.eye, cam.center, cam.up)};
     f.lightModel = scene.lightModel;

@@ -47,6 +47,8 @@ struct Node {
     bool separateBack = false;        // false: back = front
     RenderState state;
     Submission submission = Submission::BufferObject;
+    std::shared_ptr<const Texture> texture;  // optional base-colour texture (Mesh::texcoords)
+    TexEnv texEnv = TexEnv::Modulate;
     std::vector<Node> children;
 
     Node& add(Node child) { children.push_back(std::move(child)); return children.back(); }
@@ -62,6 +64,8 @@ struct Scene {
     std::string description;  // one line
     Node root;
     Camera camera;
+    // Optional: an animated camera (e.g. a 3DS target camera), evaluated instead of `camera`.
+    std::function<Camera(const Scene&, const EvalContext&)> cameraDriver;
     LightModel lightModel;
     std::vector<Light> lights;  // at most 8; Light::modelview empty = specified in world space (after the view)
     glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};

@@ -11,7 +11,7 @@ pkgs=(
   libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libassimp-dev
-  xvfb xauth
+  xvfb xauth python3
 )
 
 missing=()

@@ -1,19 +1,37 @@
 # shaders: GLSL for backend_vk, compiled to SPIR-V headers at build time (never commit .spv).
+# ff.vert and ff.frag are each compiled in 8 interface variants (see ff.frag): bit 0 FF_FLAT,
+# bit 1 FF_TWO_SIDE, bit 2 FF_TEXTURED; the variant number is part of the generated name.
 set(LOCKSTEP_SHADERS ff.vert ff.frag)
 set(generated)
 foreach(src ${LOCKSTEP_SHADERS})
-  string(REPLACE "." "_" name ${src})            # ff.vert -> ff_vert
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}.h)
-  add_custom_command(
-    OUTPUT ${out}
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 --vn ${name}
-            --depfile ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
-            -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${CMAKE_CURRENT_SOURCE_DIR}/ff_common.glsl
-    DEPFILE ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
-    COMMENT "glslangValidator ${src}"
-    VERBATIM)
-  list(APPEND generated ${out})
+  string(REPLACE "." "_" base ${src})            # ff.vert -> ff_vert
+  foreach(variant RANGE 7)
+    set(defines)
+    math(EXPR flat "${variant} & 1")
+    math(EXPR twoSide "${variant} & 2")
+    math(EXPR textured "${variant} & 4")
+    if(flat)
+      list(APPEND defines -DFF_FLAT=1)
+    endif()
+    if(twoSide)
+      list(APPEND defines -DFF_TWO_SIDE=1)
+    endif()
+    if(textured)
+      list(APPEND defines -DFF_TEXTURED=1)
+    endif()
+    set(name ${base}_${variant})                 # ff_vert_5
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}.h)
+    add_custom_command(
+      OUTPUT ${out}
+      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 ${defines} --vn ${name}
+              --depfile ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
+              -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${CMAKE_CURRENT_SOURCE_DIR}/ff_common.glsl
+      DEPFILE ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
+      COMMENT "glslangValidator ${src} (variant ${variant})"
+      VERBATIM)
+    list(APPEND generated ${out})
+  endforeach()
 endforeach()
 
 add_library(lockstep_shaders STATIC shaders.cpp ${generated})

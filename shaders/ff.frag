@@ -1,16 +1,34 @@
 #version 450
 // shaders/ff.frag — fixed-function fragment stage: primary colour (front or back by the
-// primitive's facing when two-sided lighting is on), flat or smooth, then llvmpipe's 8-bit alpha test.
+// primitive's facing when two-sided lighting is on), flat or smooth, the texture environment of
+// Mesa's fixed-function fragment program (ff_fragment_shader.cpp, as its NIR reaches llvmpipe),
+// then llvmpipe's 8-bit alpha test. Like the vertex stage, the state is specialised.
 #extension GL_GOOGLE_include_directive : require
 #include "ff_common.glsl"
 
-layout(location = 0) in vec4 vFront;
-layout(location = 1) in vec4 vBack;
-layout(location = 2) flat in vec4 fFront;
-layout(location = 3) flat in vec4 fBack;
+// The interface is chosen at build time (shaders/CMakeLists.txt compiles 8 variants of each
+// stage): lavapipe sets up plane equations for every declared fragment input, used or not, and
+// keeps every vertex output, so a specialisation constant that only makes an input dead still
+// costs per triangle and per vertex. FF_FLAT: flat colours; FF_TWO_SIDE: a back colour too;
+// FF_TEXTURED: the texture coordinate.
+#ifdef FF_FLAT
+#define FF_INTERP flat
+#else
+#define FF_INTERP
+#endif
+layout(location = 0) FF_INTERP in vec4 vFront;
+#ifdef FF_TWO_SIDE
+layout(location = 1) FF_INTERP in vec4 vBack;
+#endif
+#ifdef FF_TEXTURED
+layout(location = 2) in vec4 vTexcoord;
+layout(set = 1, binding = 0) uniform sampler2D tex0;
+#endif
 layout(location = 0) out vec4 outColor;
 
-layout(constant_id = 1) const bool kFlat = false;
+layout(constant_id = 30) const bool kCurrentColor = false;  // lighting off, no colour array: Mesa reads glColor directly
+layout(constant_id = 31) const int kAlphaFunc = -1;     // -1: no alpha test, else core::CompareFunc
+layout(constant_id = 32) const int kTexEnv = 0;         // FF_TEXTURED: 0 GL_MODULATE, 1 GL_REPLACE, 2 GL_DECAL
 
 bool alphaPasses(int a, int ref, int func) {  // core::CompareFunc order
     switch (func) {
@@ -26,11 +44,31 @@ bool alphaPasses(int a, int ref, int func) {  // core::CompareFunc order
 }
 
 void main() {
-    const bool useBack = (u.flags.x & kTwoSide) != 0 && !gl_FrontFacing;
-    vec4 c = kFlat ? (useBack ? fBack : fFront) : (useBack ? vBack : vFront);
-    if ((u.flags.x & kAlphaTest) != 0) {
+#ifdef FF_TWO_SIDE
+    vec4 c = gl_FrontFacing ? vFront : vBack;
+#else
+    // ff_fragment_shader.cpp get_gl_Color: with lighting off and no per-vertex colours Mesa's
+    // fragment program uses the current colour (a uniform, unclamped), not the interpolated one.
+    vec4 c = kCurrentColor ? u.color : vFront;
+#endif
+#ifdef FF_TEXTURED
+    {
+        // TXP: coord.xy * rcp(coord.w), then the 2D sample (frcp + fmul in Mesa's NIR).
+        precise float q = 1.0 / vTexcoord.w;
+        precise vec2 st = vTexcoord.xy * q;
+        vec4 t = texture(tex0, st);
+        if (kTexEnv == 0) {          // GL_MODULATE: texel * previous, per component
+            c = t * c;
+        } else if (kTexEnv == 1) {   // GL_REPLACE (GL_RGBA): the texel
+            c = t;
+        } else {                     // GL_DECAL (GL_RGBA): rgb = tex * a + prev * (1 - a), alpha = prev
+            c = vec4(t.rgb * t.a + c.rgb * (1.0 - t.a), c.a);
+        }
+    }
+#endif
+    if (kAlphaFunc >= 0) {
         int a8 = int(roundEven(clamp(c.a, 0.0, 1.0) * 255.0));
-        if (!alphaPasses(a8, u.flags.w, u.flags.z)) discard;
+        if (!alphaPasses(a8, u.flags.w, kAlphaFunc)) discard;
     }
     outColor = c;
 }

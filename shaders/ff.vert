@@ -1,156 +1,287 @@
 #version 450
 // shaders/ff.vert — Mesa's fixed-function vertex program (ffvertex_prog.c) replayed instruction by
-// instruction: every MAD is fma(), every DP3/DP4 is dot(), RSQ is inversesqrt(), RCP is 1/x, so the
-// NIR that lavapipe compiles matches the NIR llvmpipe compiles from Mesa's program, op for op.
+// instruction: every MAD is a separate multiply and add, every DP3/DP4 the multiplies and adds NIR
+// lowers it to, RSQ is inversesqrt(), RCP is 1/x, so the NIR that lavapipe compiles matches the NIR
+// llvmpipe compiles from Mesa's program, op for op. Mesa's program reaches llvmpipe as *exact* NIR
+// (nothing fused); SPIR-V arithmetic is contractible, and lavapipe fuses a*b+c into an FMA (also
+// inside dot()), which moves a result by an ulp and, now and then, a colour by one LSB. Hence
+// `precise` on every value (glslang then decorates each multiply and add NoContraction, which NIR
+// keeps exact) and no dot(): glslang leaves OpDot undecorated, and an inexact fdot gets fused.
 // The constants come precomputed from core/ff_lighting.cpp.
+//
+// Like Mesa, which generates one program per fixed-function state key (ffvertex_prog.c
+// make_state_key), every piece of state the key holds is a specialisation constant here: lighting,
+// the number of lights and each light's kind, eye/object space, two-side, local viewer,
+// normalize/rescale, shininess zero, vertex colours, texturing. The light loop is unrolled by hand
+// (one call per light, guarded by a constant), so llvmpipe runs straight-line code instead of every
+// branch under a mask. backend_vk builds the key from the same FFUniforms the shader reads.
 #extension GL_GOOGLE_include_directive : require
 #include "ff_common.glsl"
 
 layout(location = 0) in vec4 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inColor;
+layout(location = 3) in vec2 inTexcoord;
 
-layout(location = 0) out vec4 vFront;
-layout(location = 1) out vec4 vBack;
-layout(location = 2) flat out vec4 fFront;
-layout(location = 3) flat out vec4 fBack;
+// The outputs match ff.frag's variant (FF_FLAT, FF_TWO_SIDE, FF_TEXTURED; see there why they are
+// build-time variants and not specialisation constants).
+#ifdef FF_FLAT
+#define FF_INTERP flat
+#else
+#define FF_INTERP
+#endif
+layout(location = 0) FF_INTERP out vec4 vFront;
+#ifdef FF_TWO_SIDE
+layout(location = 1) FF_INTERP out vec4 vBack;
+#endif
+#ifdef FF_TEXTURED
+layout(location = 2) out vec4 vTexcoord;
+#endif
 
 // 0: Mesa's transposed form (MUL + 3 MAD by columns, used when the driver does not ask for DP4);
 // 1: four DP4 with the rows; 2: GLSL's matrix * vector.
 layout(constant_id = 0) const int kPositionForm = 0;
+// The state key (backend_vk fills it from FFUniforms: flags.x bits, flags.y, lights[i].kind.x).
+layout(constant_id = 2) const bool kLit = false;          // GL_LIGHTING
+layout(constant_id = 3) const int kNumLights = 0;         // enabled lights, compacted
+layout(constant_id = 4) const int kKind0 = 0;             // FFLight::kind.x of light slot 0 ..
+layout(constant_id = 5) const int kKind1 = 0;
+layout(constant_id = 6) const int kKind2 = 0;
+layout(constant_id = 7) const int kKind3 = 0;
+layout(constant_id = 8) const int kKind4 = 0;
+layout(constant_id = 9) const int kKind5 = 0;
+layout(constant_id = 10) const int kKind6 = 0;
+layout(constant_id = 11) const int kKind7 = 0;            // .. slot 7
+layout(constant_id = 12) const bool kEye = false;          // _NeedEyeCoords
+layout(constant_id = 13) const bool kTwo = false;          // two-sided lighting
+layout(constant_id = 14) const bool kLocal = false;        // local viewer
+layout(constant_id = 15) const bool kNorm = false;         // GL_NORMALIZE
+layout(constant_id = 16) const bool kResc = false;         // normal scale (Mesa's rescale branch)
+layout(constant_id = 17) const bool kShinZero = false;     // material_shininess_is_zero
+layout(constant_id = 18) const bool kVertColor = false;    // lighting off: per-vertex colours
+layout(constant_id = 21) const bool kTexMatrix = false;    // texture matrix not identity (Mesa's texmat_enabled)
+layout(constant_id = 22) const int kPointSize = 0;         // > 0: legacy GL point of this integer size
+layout(constant_id = 23) const bool kPolygonPoints = false; // the points are glPolygonMode(GL_POINT) vertices
 
 out gl_PerVertex { vec4 gl_Position; float gl_PointSize; };
 
-vec4 transformPoint(mat4 m, vec4 v) {
-    if (kPositionForm == 0) {
-        vec4 t = m[0] * v.x;           // MUL
-        t = fma(vec4(v.y), m[1], t);   // MAD
-        t = fma(vec4(v.z), m[2], t);
-        return fma(vec4(v.w), m[3], t);
-    } else if (kPositionForm == 1) {
-        mat4 r = transpose(m);
-        return vec4(dot(v, r[0]), dot(v, r[1]), dot(v, r[2]), dot(v, r[3]));
-    }
-    return m * v;
+// DP3 / DP4 as NIR lowers Mesa's exact fdot: products from the last component down, summed in that order.
+float dp3(vec3 a, vec3 b) {
+    precise float r = a.z * b.z + a.y * b.y;
+    r = r + a.x * b.x;
+    return r;
+}
+float dp4(vec4 a, vec4 b) {
+    precise float r = a.w * b.w + a.z * b.z;
+    r = r + a.y * b.y;
+    r = r + a.x * b.x;
+    return r;
 }
 
-vec3 normalize3(vec3 v) { return v * inversesqrt(dot(v, v)); }  // DP3, RSQ, MUL
+vec4 transformPoint(mat4 m, vec4 v) {
+    if (kPositionForm == 0) {
+        precise vec4 t = m[0] * v.x;   // MUL
+        t = v.y * m[1] + t;            // MAD, unfused
+        t = v.z * m[2] + t;
+        t = v.w * m[3] + t;
+        return t;
+    } else if (kPositionForm == 1) {
+        mat4 r = transpose(m);
+        precise vec4 t = vec4(dp4(v, r[0]), dp4(v, r[1]), dp4(v, r[2]), dp4(v, r[3]));
+        return t;
+    }
+    precise vec4 t = m * v;
+    return t;
+}
+
+vec3 normalize3(vec3 v) {  // DP3, RSQ, MUL
+    precise vec3 r = v * inversesqrt(dp3(v, v));
+    return r;
+}
 
 vec4 lit(vec4 d) {  // OPCODE_LIT
-    float w = max(min(d.w, 128.0), -128.0);
-    float p = pow(max(d.y, 0.0), w);
-    return vec4(1.0, max(d.x, 0.0), (0.0 >= d.x) ? 0.0 : p, 1.0);
+    precise float w = max(min(d.w, 128.0), -128.0);
+    precise float p = pow(max(d.y, 0.0), w);
+    precise vec4 r = vec4(1.0, max(d.x, 0.0), (0.0 >= d.x) ? 0.0 : p, 1.0);
+    return r;
+}
+
+// One light's contribution to one side (0 front, 1 back); `kind` and `i` are constants at every call.
+vec4 shade(const int i, const int side, const bool hasAtt, const float att, const vec4 dots, vec4 c) {
+    // back face: negate and swap z/w (the negated back shininess becomes positive in w)
+    precise vec4 d = side == 0 ? dots : -dots.xywz;
+    precise vec4 l;
+    precise vec4 r = c;
+    if (hasAtt) {
+        l = lit(d) * att;
+        r = l.x * u.lights[i].ambient[side] + r;  // MAD, unfused
+    } else if (!kShinZero) {
+        l = lit(d);
+        r = u.lights[i].ambient[side] + r;
+    } else {
+        l = max(vec4(0.0, 0.0, 0.0, 1.0), d);
+        l.z = (0.0 < d.z) ? 1.0 : 0.0;
+        r = u.lights[i].ambient[side] + r;
+    }
+    r = l.y * u.lights[i].diffuse[side] + r;
+    r = l.z * u.lights[i].specular[side] + r;
+    return r;
+}
+
+// Light i (slot in u.lights) of kind `kind`, added to col0 / bfc0 (ffvertex_prog build_lighting's loop body).
+void light(const int i, const int kind, const vec3 n, const vec4 eye, inout vec4 dots, inout vec4 col0, inout vec4 bfc0) {
+    const bool positional = (kind & kPositional) != 0;
+    precise vec3 VP;
+    precise float dist = 0.0;
+    if (positional) {
+        VP = u.lights[i].position.xyz - eye.xyz;   // SUB
+        dist = inversesqrt(dp3(VP, VP));           // DP3, RSQ
+        VP = VP * dist;                            // MUL
+    } else {
+        VP = u.lights[i].position.xyz;
+    }
+
+    // calculate_light_attenuation
+    bool hasAtt = false;
+    precise float att = 0.0;
+    if ((kind & kSpot) != 0) {
+        precise float spot = dp3(-VP, u.lights[i].spot.xyz);
+        float slt = (u.lights[i].spot.w < spot) ? 1.0 : 0.0;
+        spot = pow(abs(spot), u.lights[i].attenuation.w);
+        att = slt * spot;
+        hasAtt = true;
+    }
+    if ((kind & kAttenuated) != 0 && positional) {
+        precise float dy = 1.0 / dist;             // RCP dist.yz
+        precise float dx = dist * dy;              // MUL dist.xz, dist.y
+        precise float dz = dy * dy;
+        precise float d = dp3(u.lights[i].attenuation.xyz, vec3(dx, dy, dz));  // DP3
+        if (hasAtt) att = (1.0 / d) * att;
+        else att = 1.0 / d;
+        hasAtt = true;
+    }
+
+    precise vec3 halfv = vec3(0.0);
+    if (!kShinZero) {
+        if (kLocal) {
+            precise vec3 eyeHat = normalize3(eye.xyz);
+            halfv = normalize3(VP - eyeHat);
+        } else if (!positional) {
+            halfv = u.lights[i].halfVector.xyz;
+        } else {
+            halfv = normalize3(VP + vec3(0.0, 0.0, 1.0));
+        }
+    }
+
+    if (kShinZero) {
+        dots = vec4(dp3(n, VP));
+    } else {
+        dots.x = dp3(n, VP);
+        dots.y = dp3(n, halfv);
+    }
+
+    col0 = shade(i, 0, hasAtt, att, dots, col0);
+    if (kTwo) bfc0 = shade(i, 1, hasAtt, att, dots, bfc0);
+}
+
+// Legacy GL points (llvmpipe lp_setup_point.c, non-sprite rules): the size is an integer and the
+// square's pixels follow from the centre snapped to 1/256 pixel. Vulkan rasterises a point as a
+// square of gl_PointSize around the position, so the position is moved to the centre of GL's
+// pixel square [x0, x0 + size) in window space; clip z and w stay, so depth is unchanged.
+vec4 legacyPoint(vec4 clip) {
+    precise float invW = 1.0 / clip.w;
+    precise vec2 ndc = clip.xy * invW;
+    precise vec2 win = ndc * u.viewport.zw + u.viewport.xy;   // draw module: x * (1/w) * scale + translate
+    const int n = kPointSize;
+    ivec2 fx = ivec2(roundEven(win * 256.0));                 // subpixel_snap (FIXED_ORDER 8)
+    ivec2 p0;
+    if (n == 1) p0 = fx >> 8;
+    else if ((n & 1) != 0) p0 = (fx >> 8) - (n - 1) / 2;
+    else p0 = ((fx + 128) >> 8) - n / 2;
+    vec2 centre = vec2(p0) + 0.5 * float(n);                  // edges on pixel boundaries, centres inside
+    precise vec2 back = (centre - u.viewport.xy) / u.viewport.zw * clip.w;
+    return vec4(back, clip.zw);
+}
+
+// Points of glPolygonMode(GL_POINT): the vertices still decide facing (culling) and the polygon
+// offset slope, so they may not move to the square's centre. Vulkan's square and GL's legacy one
+// cover the same pixels except when the snapped position lies exactly on a pixel edge (odd sizes)
+// or a pixel centre (even sizes), where Vulkan's square is one pixel to the left (below); only then
+// is the vertex nudged by 1/256 pixel. Every other vertex keeps its exact position.
+vec4 nudgedPoint(vec4 clip) {
+    precise float invW = 1.0 / clip.w;
+    precise vec2 ndc = clip.xy * invW;
+    precise vec2 win = ndc * u.viewport.zw + u.viewport.xy;
+    const ivec2 fx = ivec2(roundEven(win * 256.0));
+    const int edge = (kPointSize & 1) != 0 ? 0 : 128;
+    const bvec2 onEdge = equal(fx & 255, ivec2(edge));
+    if (!any(onEdge)) return clip;
+    vec2 moved = (vec2(fx) + vec2(onEdge)) / 256.0;
+    precise vec2 back = (moved - u.viewport.xy) / u.viewport.zw * clip.w;
+    return vec4(back, clip.zw);
 }
 
 void main() {
-    gl_Position = transformPoint(u.mvp, inPosition);
-    gl_PointSize = 1.0;
-    const int fl = u.flags.x;
+    precise vec4 pos = transformPoint(u.mvp, inPosition);  // precise inside
+    if (kPointSize > 0 && kPolygonPoints) {
+        gl_Position = nudgedPoint(pos);
+        gl_PointSize = float(kPointSize);
+    } else if (kPointSize > 0) {
+        gl_Position = legacyPoint(pos);
+        gl_PointSize = float(kPointSize);
+    } else {
+        gl_Position = pos;
+        gl_PointSize = 1.0;
+    }
+#ifdef FF_TEXTURED
+    precise vec4 tc = vec4(inTexcoord, 0.0, 1.0);        // glTexCoord2f: (s, t, 0, 1)
+    if (kTexMatrix) tc = transformPoint(u.texMatrix, tc);  // MUL + 3 MAD by columns, like the position
+    vTexcoord = tc;
+#endif
 
-    if ((fl & kLighting) == 0) {
-        vec4 c = (fl & kVertexColor) != 0 ? inColor : u.color;
+    // (Lighting off without vertex colours: Mesa's fragment program reads the current colour
+    // itself, and so does ff.frag; the output below is then unused.)
+    if (!kLit) {
+        vec4 c = kVertColor ? inColor : u.color;
         c = clamp(c, 0.0, 1.0);
-        vFront = c; vBack = c; fFront = c; fBack = c;
+        vFront = c;
+#ifdef FF_TWO_SIDE
+        vBack = c;
+#endif
         return;
     }
 
-    const bool twoSide = (fl & kTwoSide) != 0;
-    const bool shinZero = (fl & kShininessZero) != 0;
-    const bool eyeSpace = (fl & kEyeSpace) != 0;
-
     // get_transformed_normal
-    vec3 n = inNormal;
-    if (eyeSpace) n = vec3(dot(n, u.normalRows[0].xyz), dot(n, u.normalRows[1].xyz), dot(n, u.normalRows[2].xyz));
-    if ((fl & kNormalize) != 0) n = normalize3(n);
-    else if ((fl & kRescale) != 0) n = n * u.params.z;
+    precise vec3 n = inNormal;
+    if (kEye) n = vec3(dp3(n, u.normalRows[0].xyz), dp3(n, u.normalRows[1].xyz), dp3(n, u.normalRows[2].xyz));
+    if (kNorm) n = normalize3(n);
+    else if (kResc) n = n * u.params.z;
 
-    vec4 eye = vec4(0.0);
-    if (eyeSpace) eye = transformPoint(u.modelview, inPosition);
+    precise vec4 eye = vec4(0.0);
+    if (kEye) eye = transformPoint(u.modelview, inPosition);
 
-    vec4 dots = vec4(0.0);
-    if (!shinZero) {
+    precise vec4 dots = vec4(0.0);
+    if (!kShinZero) {
         dots.w = u.params.x;
-        if (twoSide) dots.z = -u.params.y;
+        if (kTwo) dots.z = -u.params.y;
     }
-    vec4 col0 = u.sceneColor[0];
-    vec4 bfc0 = u.sceneColor[1];
+    precise vec4 col0 = u.sceneColor[0];
+    precise vec4 bfc0 = u.sceneColor[1];
     const float alpha0 = col0.a, alpha1 = bfc0.a;
 
-    for (int i = 0; i < u.flags.y; ++i) {
-        const int kind = u.lights[i].kind.x;
-        const bool positional = (kind & kPositional) != 0;
-        vec3 VP;
-        float dist = 0.0;
-        if (positional) {
-            VP = u.lights[i].position.xyz - eye.xyz;   // SUB
-            dist = inversesqrt(dot(VP, VP));           // DP3, RSQ
-            VP = VP * dist;                            // MUL
-        } else {
-            VP = u.lights[i].position.xyz;
-        }
+    if (kNumLights > 0) light(0, kKind0, n, eye, dots, col0, bfc0);
+    if (kNumLights > 1) light(1, kKind1, n, eye, dots, col0, bfc0);
+    if (kNumLights > 2) light(2, kKind2, n, eye, dots, col0, bfc0);
+    if (kNumLights > 3) light(3, kKind3, n, eye, dots, col0, bfc0);
+    if (kNumLights > 4) light(4, kKind4, n, eye, dots, col0, bfc0);
+    if (kNumLights > 5) light(5, kKind5, n, eye, dots, col0, bfc0);
+    if (kNumLights > 6) light(6, kKind6, n, eye, dots, col0, bfc0);
+    if (kNumLights > 7) light(7, kKind7, n, eye, dots, col0, bfc0);
 
-        // calculate_light_attenuation
-        bool hasAtt = false;
-        float att = 0.0;
-        if ((kind & kSpot) != 0) {
-            float spot = dot(-VP, u.lights[i].spot.xyz);
-            float slt = (u.lights[i].spot.w < spot) ? 1.0 : 0.0;
-            spot = pow(abs(spot), u.lights[i].attenuation.w);
-            att = slt * spot;
-            hasAtt = true;
-        }
-        if ((kind & kAttenuated) != 0 && positional) {
-            float dy = 1.0 / dist;                     // RCP dist.yz
-            float dx = dist * dy;                      // MUL dist.xz, dist.y
-            float dz = dy * dy;
-            float d = dot(u.lights[i].attenuation.xyz, vec3(dx, dy, dz));  // DP3
-            if (hasAtt) att = (1.0 / d) * att;
-            else att = 1.0 / d;
-            hasAtt = true;
-        }
-
-        vec3 halfv = vec3(0.0);
-        if (!shinZero) {
-            if ((fl & kLocalViewer) != 0) {
-                vec3 eyeHat = normalize3(eye.xyz);
-                halfv = normalize3(VP - eyeHat);
-            } else if (!positional) {
-                halfv = u.lights[i].halfVector.xyz;
-            } else {
-                halfv = normalize3(VP + vec3(0.0, 0.0, 1.0));
-            }
-        }
-
-        if (shinZero) {
-            dots = vec4(dot(n, VP));
-        } else {
-            dots.x = dot(n, VP);
-            dots.y = dot(n, halfv);
-        }
-
-        for (int side = 0; side < (twoSide ? 2 : 1); ++side) {
-            // back face: negate and swap z/w (the negated back shininess becomes positive in w)
-            vec4 d = side == 0 ? dots : -dots.xywz;
-            vec4 l;
-            vec4 c = side == 0 ? col0 : bfc0;
-            if (hasAtt) {
-                l = lit(d) * att;
-                c = fma(vec4(l.x), u.lights[i].ambient[side], c);
-            } else if (!shinZero) {
-                l = lit(d);
-                c = u.lights[i].ambient[side] + c;
-            } else {
-                l = max(vec4(0.0, 0.0, 0.0, 1.0), d);
-                l.z = (0.0 < d.z) ? 1.0 : 0.0;
-                c = u.lights[i].ambient[side] + c;
-            }
-            c = fma(vec4(l.y), u.lights[i].diffuse[side], c);
-            c = fma(vec4(l.z), u.lights[i].specular[side], c);
-            if (side == 0) col0 = c; else bfc0 = c;
-        }
-    }
-
-    vec4 front = clamp(vec4(col0.rgb, alpha0), 0.0, 1.0);
-    vec4 back = twoSide ? clamp(vec4(bfc0.rgb, alpha1), 0.0, 1.0) : front;
-    vFront = front; vBack = back; fFront = front; fBack = back;
+    precise vec4 front = clamp(vec4(col0.rgb, alpha0), 0.0, 1.0);
+    precise vec4 back = kTwo ? clamp(vec4(bfc0.rgb, alpha1), 0.0, 1.0) : front;
+    vFront = front;
+#ifdef FF_TWO_SIDE
+    vBack = back;
+#endif
 }

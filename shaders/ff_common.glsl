@@ -18,6 +18,8 @@ layout(std140, set = 0, binding = 0) uniform FFBlock {
     vec4 params;       // front shininess, back shininess, normal scale, -
     ivec4 flags;       // bits, light count, alpha func, alpha ref (0..255)
     vec4 color;
+    mat4 texMatrix;    // GL_TEXTURE matrix
+    vec4 viewport;     // xy translate, zw scale: window = ndc * scale + translate
     FFLight lights[8];
 } u;
 

@@ -3,12 +3,39 @@
 
 #include <iterator>
 
-#include "ff_frag.h"
-#include "ff_vert.h"
+#include "ff_frag_0.h"
+#include "ff_frag_1.h"
+#include "ff_frag_2.h"
+#include "ff_frag_3.h"
+#include "ff_frag_4.h"
+#include "ff_frag_5.h"
+#include "ff_frag_6.h"
+#include "ff_frag_7.h"
+#include "ff_vert_0.h"
+#include "ff_vert_1.h"
+#include "ff_vert_2.h"
+#include "ff_vert_3.h"
+#include "ff_vert_4.h"
+#include "ff_vert_5.h"
+#include "ff_vert_6.h"
+#include "ff_vert_7.h"
 
 namespace lockstep::shaders {
 
-SpirvBlob ffVertSpirv() { return {ff_vert, std::size(ff_vert)}; }
-SpirvBlob ffFragSpirv() { return {ff_frag, std::size(ff_frag)}; }
+#define LOCKSTEP_BLOB(n) SpirvBlob{n, std::size(n)}
+
+SpirvBlob ffVertSpirv(unsigned variant) {
+    static const SpirvBlob blobs[kFFVariantCount] = {LOCKSTEP_BLOB(ff_vert_0), LOCKSTEP_BLOB(ff_vert_1), LOCKSTEP_BLOB(ff_vert_2),
+                                                     LOCKSTEP_BLOB(ff_vert_3), LOCKSTEP_BLOB(ff_vert_4), LOCKSTEP_BLOB(ff_vert_5),
+                                                     LOCKSTEP_BLOB(ff_vert_6), LOCKSTEP_BLOB(ff_vert_7)};
+    return blobs[variant % kFFVariantCount];
+}
+
+SpirvBlob ffFragSpirv(unsigned variant) {
+    static const SpirvBlob blobs[kFFVariantCount] = {LOCKSTEP_BLOB(ff_frag_0), LOCKSTEP_BLOB(ff_frag_1), LOCKSTEP_BLOB(ff_frag_2),
+                                                     LOCKSTEP_BLOB(ff_frag_3), LOCKSTEP_BLOB(ff_frag_4), LOCKSTEP_BLOB(ff_frag_5),
+                                                     LOCKSTEP_BLOB(ff_frag_6), LOCKSTEP_BLOB(ff_frag_7)};
+    return blobs[variant % kFFVariantCount];
+}
 
 }  // namespace lockstep::shaders

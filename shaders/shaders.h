@@ -11,7 +11,15 @@ struct SpirvBlob {
     std::size_t bytes() const { return count * sizeof(std::uint32_t); }
 };
 
-SpirvBlob ffVertSpirv();  // ff.vert: Mesa's fixed-function vertex program (ffvertex_prog.c)
-SpirvBlob ffFragSpirv();  // ff.frag: colour select, flat/smooth, 8-bit alpha test
+// Interface variants of both stages (which varyings exist), OR-ed together.
+enum FFVariant : unsigned {
+    kFFVariantFlat = 1u,      // FF_FLAT: the colours are flat varyings
+    kFFVariantTwoSide = 2u,   // FF_TWO_SIDE: a back colour, picked by gl_FrontFacing
+    kFFVariantTextured = 4u,  // FF_TEXTURED: texture coordinate + sampler (set 1)
+};
+constexpr unsigned kFFVariantCount = 8;
+
+SpirvBlob ffVertSpirv(unsigned variant);  // ff.vert: Mesa's fixed-function vertex program (ffvertex_prog.c)
+SpirvBlob ffFragSpirv(unsigned variant);  // ff.frag: colour select, texture environment, 8-bit alpha test
 
 }  // namespace lockstep::shaders

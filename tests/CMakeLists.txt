@@ -1,16 +1,22 @@
 include(GoogleTest)
 
 # CPU-only unit tests.
-add_executable(lockstep_unit_tests test_math.cpp test_image.cpp test_scene.cpp test_geometry.cpp test_core_headers.cpp)
+add_executable(lockstep_unit_tests test_math.cpp test_image.cpp test_scene.cpp test_geometry.cpp test_core_headers.cpp
+  test_models.cpp test_animation.cpp test_gltf.cpp test_3ds.cpp)
 target_link_libraries(lockstep_unit_tests PRIVATE lockstep_core GTest::gtest_main)
-target_compile_definitions(lockstep_unit_tests PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Tests that use ../shared/testdata find it through LOCKSTEP_TESTDATA (default: beside the checkout)
+# and skip with a message when it is absent.
+set(LOCKSTEP_DEFAULT_TESTDATA "${PROJECT_SOURCE_DIR}/../shared/testdata")
+target_compile_definitions(lockstep_unit_tests PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LOCKSTEP_DEFAULT_TESTDATA="${LOCKSTEP_DEFAULT_TESTDATA}")
 gtest_discover_tests(lockstep_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Both backends in one binary. One GL driver per process (see docs/design-notes.md), chosen by
 # LOCKSTEP_GL_DRIVER; the suite runs once per driver that CI has.
-add_executable(lockstep_parity_tests test_parity.cpp test_matrix_parity.cpp parity_cases.cpp)
+add_executable(lockstep_parity_tests test_parity.cpp test_matrix_parity.cpp test_model_parity.cpp test_file_parity.cpp parity_cases.cpp)
 target_link_libraries(lockstep_parity_tests PRIVATE lockstep_core lockstep_gl lockstep_vk GTest::gtest_main)
-target_compile_definitions(lockstep_parity_tests PRIVATE LOCKSTEP_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+target_compile_definitions(lockstep_parity_tests PRIVATE LOCKSTEP_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+  LOCKSTEP_DEFAULT_TESTDATA="${LOCKSTEP_DEFAULT_TESTDATA}")
 set(_env "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
 gtest_discover_tests(lockstep_parity_tests TEST_PREFIX "osmesa." DISCOVERY_TIMEOUT 120
@@ -21,3 +27,17 @@ gtest_discover_tests(lockstep_parity_tests TEST_PREFIX "egl." DISCOVERY_TIMEOUT 
 # The command line as a user meets it: exit codes and messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/cli)
 set_tests_properties(cli PROPERTIES ENVIRONMENT "${_env}")
+
+# Conformance cases: one ctest entry per case file and GL driver (`lockstep conform FILE`).
+file(GLOB_RECURSE case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.json)
+list(FILTER case_files EXCLUDE REGEX "expectations\\.json$")
+foreach(f ${case_files})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR}/cases ${f})
+  string(REGEX REPLACE "\\.json$" "" rel ${rel})
+  foreach(driver osmesa egl)
+    add_test(NAME case.${driver}.${rel}
+             COMMAND lockstep conform --gl-driver ${driver} --expectations ${CMAKE_CURRENT_SOURCE_DIR}/cases/expectations.json ${f})
+    set_tests_properties(case.${driver}.${rel} PROPERTIES ENVIRONMENT "${_env}")
+  endforeach()
+endforeach()
+add_test(NAME lint.cases COMMAND lockstep lint ${CMAKE_CURRENT_SOURCE_DIR}/cases)

@@ -286,10 +286,6 @@ std::vector<ParityCase> parityCases() {
             std::snprintf(name, sizeof name, "desk_fan_t%02d", int(t * 10));
             cases.push_back(make(name, "the demo desk fan at t = " + std::to_string(t).substr(0, 3) + " s", f));
             cases.back().minCovered = 3000;
-            // Measured: 0 px (t = 1.3, 2.7) or 1 px (t = 0, 5.1) of 25,600 off by 1 LSB in one channel.
-            cases.back().tolerance.channelLsb = 1;
-            cases.back().tolerance.pixelBudget = 4;
-            cases.back().toleranceWhy = "rare 1-LSB vertex-lighting rounding differences with two lights; cause under investigation (docs/agreement.md)";
         }
     }
     return cases;

@@ -23,8 +23,8 @@ check bad_control_value 2 "not a number" -- render --control speed=fast --out "$
 check unknown_option 2 "" -- render --frobnicate
 check gl_only 0 "wrote" -- render --backend gl --size 64x48 --out "$out/gl"
 [ -s "$out/gl/gl.png" ] && [ ! -e "$out/gl/vk.png" ] && echo "ok   gl_only_files" && passes=$((passes+1)) || { echo "FAIL gl_only_files"; fails=$((fails+1)); }
-check both 0 "colour: (exact|[0-9]+ px differ .* 0 beyond tolerance)" -- render --size 128x96 --time 2.5 --control sweep=70 --out "$out/both"
-for f in gl.png vk.png diff.png mask.png gl-depth.png vk-depth.png; do
+check both 0 "colour: exact" -- render --size 128x96 --time 2.5 --control sweep=70 --out "$out/both"
+for f in gl.png vk.png diff.png mask.png side-by-side.png gl-depth.png vk-depth.png; do
   [ -s "$out/both/$f" ] || { echo "FAIL both: $f missing"; fails=$((fails+1)); }
 done
 ls "$out/both" | grep -q '\.tmp\.' && { echo "FAIL both: temporary files left"; fails=$((fails+1)); }

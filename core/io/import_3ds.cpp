@@ -1,0 +1,807 @@
+// core/io/import_3ds.cpp — 3D Studio (.3ds) files through assimp (Debian libassimp-dev 5.2.5).
+//
+// The mapping from the file to a core::Scene (materials, shininess, transparency, textures, the
+// keyframer's hierarchy and animation, cameras, axes) is written down in docs/3ds-mapping.md; keep
+// the two in step. Safety: the model is read into memory first (size-limited) and assimp only sees
+// it through FolderIOSystem, which opens nothing outside the model's folder; a bounds-checked chunk
+// scan runs before assimp (it also recovers the camera target track assimp drops); everything that
+// assimp returns is validated again before it becomes a Scene.
+#include "core/io/load.h"
+
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <stb_image.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/animation.h"
+
+namespace lockstep::core::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::uintmax_t kMaxFileBytes = 64u << 20;   // model and each texture
+constexpr int kMaxTextureSide = 8192;
+constexpr int kMaxDepth = 31;                         // the GL backend pushes one matrix per level (stack of 32)
+constexpr std::size_t kMaxNodes = 100000;
+constexpr double kDefaultFps = 30.0;                  // 3DS keyframer frames when assimp reports no rate
+constexpr float kMaxCoord = 1e30f;                    // |coordinate| limit: beyond it framing overflows
+const char* const kVirtualName = "model.3ds";         // what assimp is told the model is called
+
+std::string hex4(unsigned v) { char b[8]; std::snprintf(b, sizeof b, "0x%04X", v & 0xFFFFu); return b; }
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+// Reads a regular file of at most kMaxFileBytes. `what` names it in errors.
+Status readLimited(const fs::path& p, const std::string& what, std::vector<std::uint8_t>& out) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(p, ec);
+    if (ec || !fs::exists(st)) return Status::error(what + ": file not found");
+    if (!fs::is_regular_file(st)) return Status::error(what + ": not a regular file");
+    const std::uintmax_t size = fs::file_size(p, ec);
+    if (ec) return Status::error(what + ": cannot read its size (" + ec.message() + ")");
+    if (size > kMaxFileBytes)
+        return Status::error(what + ": " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxFileBytes >> 20) + " MiB limit");
+    std::ifstream in(p, std::ios::binary);
+    if (!in) return Status::error(what + ": cannot open");
+    out.resize(std::size_t(size));
+    if (size && !in.read(reinterpret_cast<char*>(out.data()), std::streamsize(size)))
+        return Status::error(what + ": read error");
+    // The file may have changed size between stat and read: take what was read, never more than the limit.
+    out.resize(std::size_t(in.gcount() > 0 ? in.gcount() : 0));
+    return {};
+}
+
+// A canonical folder and a path: is the path's canonical form directly inside the folder?
+bool insideFolder(const fs::path& folder, const fs::path& p) {
+    std::error_code ec;
+    const fs::path c = fs::canonical(p, ec);
+    return !ec && c.parent_path() == folder;
+}
+
+// ------------------------------------------------------------------------------------------------
+// The only file access assimp gets: the model itself (from memory) and plain file names in its folder.
+class FolderIOSystem : public Assimp::IOSystem {
+public:
+    FolderIOSystem(fs::path folder, const std::vector<std::uint8_t>& model) : folder_(std::move(folder)), model_(model) {}
+
+    bool Exists(const char* file) const override { return file && (isModel(file) || resolve(file).has_value()); }
+    char getOsSeparator() const override { return '/'; }
+
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (!file || !mode || std::strchr(mode, 'w') || std::strchr(mode, 'a') || std::strchr(mode, '+')) return nullptr;
+        if (isModel(file)) return new Assimp::MemoryIOStream(model_.data(), model_.size(), false);
+        const auto p = resolve(file);
+        if (!p) return nullptr;
+        std::vector<std::uint8_t> bytes;
+        if (!readLimited(*p, p->string(), bytes)) return nullptr;
+        auto* copy = new std::uint8_t[bytes.size() ? bytes.size() : 1];
+        if (!bytes.empty()) std::memcpy(copy, bytes.data(), bytes.size());
+        return new Assimp::MemoryIOStream(copy, bytes.size(), true);
+    }
+    void Close(Assimp::IOStream* s) override { delete s; }
+
+private:
+    static bool isModel(const char* f) {
+        const std::string s(f);
+        return s == kVirtualName || s == std::string("./") + kVirtualName;
+    }
+    // A plain name (no separators, not "." or ".."), a regular file whose canonical path is in the folder.
+    std::optional<fs::path> resolve(const char* f) const {
+        const std::string s(f);
+        if (s.empty() || s == "." || s == ".." || s.find_first_of("/\\:") != std::string::npos) return std::nullopt;
+        const fs::path p = folder_ / s;
+        std::error_code ec;
+        if (!fs::is_regular_file(p, ec) || !insideFolder(folder_, p)) return std::nullopt;
+        return p;
+    }
+    fs::path folder_;
+    const std::vector<std::uint8_t>& model_;
+};
+
+// ------------------------------------------------------------------------------------------------
+// Bounds-checked chunk scan (before assimp). It checks that keyframe tracks fit in their chunks,
+// records the first structural problem (for error messages) and collects what assimp 5.2.5 does
+// not keep: the camera chunk's target and lens, the target node's position track and FOV keys.
+
+struct Key3 { double frame; glm::vec3 v; };
+struct Key1 { double frame; float v; };
+
+struct CameraChunk {
+    std::string name;
+    glm::vec3 position{0}, target{0};
+    float roll = 0, lens = 0;
+};
+struct KfNode {                  // a keyframer camera or target node (3DS world coordinates, z up)
+    std::string name;
+    int parent = -1;
+    std::vector<Key3> position;
+    std::vector<Key1> roll, fov;
+};
+struct Scan {
+    std::vector<CameraChunk> cameras;       // file order
+    std::vector<KfNode> cameraNodes, targetNodes;
+    std::string firstProblem;               // "" if none
+};
+
+class ChunkScanner {
+public:
+    ChunkScanner(const std::vector<std::uint8_t>& d, Scan& out) : d_(d), out_(out) {}
+
+    Status run(const std::string& file) {
+        file_ = file;
+        if (d_.size() < 6) return Status::error(file + ": " + std::to_string(d_.size()) + " bytes, too short for a 3DS file (a chunk header is 6 bytes)");
+        if (u16(0) != 0x4D4D)
+            return Status::error(file + ": not a 3DS file (offset 0: chunk id " + hex4(u16(0)) + ", expected the main chunk 0x4D4D)");
+        walk(0, d_.size(), 0, 0);
+        return error_;
+    }
+
+private:
+    std::uint16_t u16(std::size_t o) const { return std::uint16_t(d_[o] | (d_[o + 1] << 8)); }
+    std::uint32_t u32(std::size_t o) const { return std::uint32_t(d_[o]) | (std::uint32_t(d_[o + 1]) << 8) | (std::uint32_t(d_[o + 2]) << 16) | (std::uint32_t(d_[o + 3]) << 24); }
+    float f32(std::size_t o) const { std::uint32_t u = u32(o); float f; std::memcpy(&f, &u, 4); return f; }
+    void problem(const std::string& s) { if (out_.firstProblem.empty()) out_.firstProblem = s; }
+
+    // The chunks in [begin, end) at nesting `depth`, children of chunk id `parent`.
+    void walk(std::size_t begin, std::size_t end, int depth, unsigned parent) {
+        if (depth > 32) { problem("chunks nested more than 32 deep at offset " + std::to_string(begin)); return; }
+        std::size_t o = begin;
+        while (o + 6 <= end && error_.ok()) {
+            const unsigned id = u16(o);
+            const std::uint32_t len = u32(o + 2);
+            if (len < 6 || len > end - o) {
+                problem("chunk " + hex4(id) + " at offset " + std::to_string(o) + " claims " + std::to_string(len) +
+                        " bytes, but " + (len < 6 ? std::string("a chunk header alone is 6") : std::to_string(end - o) + " remain in its parent"));
+                return;
+            }
+            chunk(id, o + 6, o + len, depth, parent, o);
+            o += len;
+        }
+        if (error_.ok() && o < end && o + 6 > end) problem(std::to_string(end - o) + " stray bytes at offset " + std::to_string(o) + " in chunk " + hex4(parent));
+    }
+
+    std::string cstring(std::size_t& o, std::size_t end) const {
+        std::string s;
+        while (o < end && d_[o] != 0 && s.size() < 256) s.push_back(char(d_[o++]));
+        if (o < end) o++;  // the NUL
+        return s;
+    }
+
+    void chunk(unsigned id, std::size_t b, std::size_t e, int depth, unsigned parent, std::size_t at) {
+        switch (id) {
+            case 0x4D4D: case 0x3D3D: case 0xB000:   // main, editor, keyframer
+                walk(b, e, depth + 1, id);
+                break;
+            case 0x4000: {                             // named object: name, then its chunks
+                std::size_t o = b;
+                objectName_ = cstring(o, e);
+                walk(o, e, depth + 1, id);
+                break;
+            }
+            case 0x4700:                               // camera: position, target, roll, lens
+                if (parent == 0x4000 && e - b >= 32) {
+                    CameraChunk c;
+                    c.name = objectName_;
+                    c.position = {f32(b), f32(b + 4), f32(b + 8)};
+                    c.target = {f32(b + 12), f32(b + 16), f32(b + 20)};
+                    c.roll = f32(b + 24);
+                    c.lens = f32(b + 28);
+                    out_.cameras.push_back(c);
+                }
+                break;
+            case 0xB002: case 0xB003: case 0xB004: case 0xB005: case 0xB006: case 0xB007: case 0xB001: {
+                node_ = KfNode{};
+                walk(b, e, depth + 1, id);
+                if (id == 0xB003) out_.cameraNodes.push_back(node_);
+                if (id == 0xB004) out_.targetNodes.push_back(node_);
+                break;
+            }
+            case 0xB010: {                             // node header: name, flags1, flags2, parent
+                std::size_t o = b;
+                node_.name = cstring(o, e);
+                if (o + 6 <= e) node_.parent = u16(o + 4) == 0xFFFF ? -1 : int(u16(o + 4));
+                break;
+            }
+            case 0xB020: case 0xB021: case 0xB022: case 0xB023: case 0xB024: case 0xB025:
+            case 0xB026: case 0xB027: case 0xB028: case 0xB029:
+                track(id, b, e, at, parent);
+                break;
+            default:
+                break;
+        }
+    }
+
+    // Track header: flags (2), unknown (8), key count (4); key: frame (4), spline flags (2), one
+    // float per set flag bit 0..4, then the value (3 floats, 1 float, or 4 for rotation).
+    void track(unsigned id, std::size_t b, std::size_t e, std::size_t at, unsigned parent) {
+        if (e - b < 14) { problem("track chunk " + hex4(id) + " at offset " + std::to_string(at) + " has no room for its 14-byte header"); return; }
+        const std::uint32_t keys = u32(b + 10);
+        const unsigned floats = id == 0xB021 ? 4 : (id == 0xB020 || id == 0xB022 ? 3 : (id == 0xB023 || id == 0xB024 ? 1 : 0));
+        const std::uint64_t minKey = 6 + 4ull * floats;
+        if (std::uint64_t(keys) * minKey > e - b - 14) {
+            error_ = Status::error(file_ + ": chunk " + hex4(id) + " at offset " + std::to_string(at) + " says " + std::to_string(keys) +
+                                   " keys, which cannot fit in its " + std::to_string(e - b - 14) + " bytes of keys");
+            return;
+        }
+        if (parent != 0xB003 && parent != 0xB004) return;  // only camera and target tracks are read here
+        if (id != 0xB020 && id != 0xB023 && id != 0xB024) return;
+        std::size_t o = b + 14;
+        for (std::uint32_t k = 0; k < keys; k++) {
+            if (o + 6 > e) { problem("track chunk " + hex4(id) + " at offset " + std::to_string(at) + " ends inside key " + std::to_string(k)); return; }
+            const double frame = double(u32(o));
+            const unsigned flags = u16(o + 4);
+            o += 6;
+            for (int bit = 0; bit < 5; bit++) if (flags & (1u << bit)) o += 4;
+            if (o + 4ull * floats > e) { problem("track chunk " + hex4(id) + " at offset " + std::to_string(at) + " ends inside key " + std::to_string(k)); return; }
+            if (id == 0xB020) node_.position.push_back({frame, {f32(o), f32(o + 4), f32(o + 8)}});
+            else if (id == 0xB023) node_.fov.push_back({frame, f32(o)});
+            else node_.roll.push_back({frame, f32(o)});
+            o += 4ull * floats;
+        }
+    }
+
+    const std::vector<std::uint8_t>& d_;
+    Scan& out_;
+    std::string file_, objectName_;
+    KfNode node_;
+    Status error_;
+};
+
+// ------------------------------------------------------------------------------------------------
+// Textures: a plain file name, matched case-insensitively against the files of the model's folder.
+
+class TextureFinder {
+public:
+    explicit TextureFinder(fs::path folder) : folder_(std::move(folder)) {}
+
+    // nullptr and a note when the texture cannot be used.
+    std::shared_ptr<const Texture> find(const std::string& name, Texture::Wrap wrap, std::string& note) {
+        if (name.empty()) return nullptr;
+        const std::string key = name + "|" + std::to_string(int(wrap));
+        if (auto it = cache_.find(key); it != cache_.end()) { note = notes_[key]; return it->second; }
+        auto t = load(name, wrap, note);
+        cache_[key] = t;
+        notes_[key] = note;
+        return t;
+    }
+
+private:
+    std::shared_ptr<const Texture> load(const std::string& name, Texture::Wrap wrap, std::string& note) {
+        if (name.find_first_of("/\\:") != std::string::npos || name == "." || name == ".." || name[0] == '*') {
+            note = "texture '" + name + "' is not a plain file name in the model's folder (refused): untextured";
+            return nullptr;
+        }
+        listFolder();
+        auto it = byLowerName_.find(lower(name));
+        if (it == byLowerName_.end()) { note = "texture '" + name + "' not found in the model's folder: untextured"; return nullptr; }
+        const fs::path p = folder_ / it->second;
+        if (!insideFolder(folder_, p)) { note = "texture '" + name + "' resolves outside the model's folder (refused): untextured"; return nullptr; }
+        std::vector<std::uint8_t> bytes;
+        if (Status s = readLimited(p, it->second, bytes); !s) { note = "texture " + s.message() + ": untextured"; return nullptr; }
+        int w = 0, h = 0, comp = 0;
+        if (bytes.empty() || bytes.size() > std::size_t(INT32_MAX) || !stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp)) {
+            note = "texture '" + it->second + "' is not a readable image (" + std::string(stbi_failure_reason() ? stbi_failure_reason() : "unknown format") + "): untextured";
+            return nullptr;
+        }
+        if (w <= 0 || h <= 0 || w > kMaxTextureSide || h > kMaxTextureSide) {
+            note = "texture '" + it->second + "' is " + std::to_string(w) + "x" + std::to_string(h) + ", beyond the " + std::to_string(kMaxTextureSide) + " px limit: untextured";
+            return nullptr;
+        }
+        stbi_uc* px = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp, 4);
+        if (!px) { note = "texture '" + it->second + "' cannot be decoded (" + std::string(stbi_failure_reason()) + "): untextured"; return nullptr; }
+        Texture t;
+        t.name = it->second;
+        t.width = w;
+        t.height = h;
+        t.rgba.resize(std::size_t(w) * h * 4);
+        // stb's row 0 is the top of the picture; 3DS's v = 0 is the bottom, GL's row 0 is t = 0.
+        const std::size_t row = std::size_t(w) * 4;
+        for (int y = 0; y < h; y++) std::memcpy(&t.rgba[std::size_t(y) * row], px + std::size_t(h - 1 - y) * row, row);
+        stbi_image_free(px);
+        t.wrapS = t.wrapT = wrap;
+        return finishTexture(std::move(t));
+    }
+
+    void listFolder() {
+        if (listed_) return;
+        listed_ = true;
+        std::error_code ec;
+        std::size_t n = 0;
+        for (fs::directory_iterator it(folder_, ec), end; !ec && it != end && n < 100000; it.increment(ec), n++) {
+            std::error_code ec2;
+            if (!it->is_regular_file(ec2)) continue;
+            const std::string fn = it->path().filename().string();
+            auto [pos, inserted] = byLowerName_.emplace(lower(fn), fn);
+            if (!inserted && fn < pos->second) pos->second = fn;  // several case variants: the first in byte order
+        }
+    }
+
+    fs::path folder_;
+    bool listed_ = false;
+    std::map<std::string, std::string> byLowerName_;
+    std::map<std::string, std::shared_ptr<const Texture>> cache_;
+    std::map<std::string, std::string> notes_;
+};
+
+// ------------------------------------------------------------------------------------------------
+
+bool finite(const aiVector3D& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool sane(const aiVector3D& v) { return finite(v) && std::fabs(v.x) < kMaxCoord && std::fabs(v.y) < kMaxCoord && std::fabs(v.z) < kMaxCoord; }
+
+std::array<double, 16> columnMajor(const aiMatrix4x4& m) {  // assimp is row-major (a1..a4 = first row)
+    return {m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4, m.d4};
+}
+bool finite(const aiMatrix4x4& m) {
+    for (double v : columnMajor(m)) if (!std::isfinite(v) || std::fabs(v) > kMaxCoord) return false;
+    return true;
+}
+
+glm::vec4 color(const aiMaterial& m, const char* key, unsigned type, unsigned idx, glm::vec4 fallback) {
+    aiColor4D c;
+    if (m.Get(key, type, idx, c) != AI_SUCCESS) return fallback;
+    const auto clamp01 = [](float v) { return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f; };
+    return {clamp01(c.r), clamp01(c.g), clamp01(c.b), 1.0f};
+}
+
+struct MaterialOut {
+    Material material;
+    RenderState state;
+    std::shared_ptr<const Texture> texture;
+    std::string name;
+    bool twoSided = false;
+};
+
+MaterialOut convertMaterial(const aiMaterial& m, TextureFinder& textures, std::vector<std::string>& notes) {
+    MaterialOut out;
+    aiString name;
+    if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
+    Material& mat = out.material;
+    mat.ambient = color(m, AI_MATKEY_COLOR_AMBIENT, mat.ambient);
+    mat.diffuse = color(m, AI_MATKEY_COLOR_DIFFUSE, mat.diffuse);
+    mat.specular = color(m, AI_MATKEY_COLOR_SPECULAR, glm::vec4(0, 0, 0, 1));
+    mat.emission = color(m, AI_MATKEY_COLOR_EMISSIVE, glm::vec4(0, 0, 0, 1));
+    // 3DS shininess (assimp: AI_MATKEY_SHININESS = the file's percentage 0..100, present only for
+    // Phong/Metal materials with shininess and strength both non-zero) -> GL exponent 0..128;
+    // shininess strength (0..1) scales the specular colour. No shininess: no highlight.
+    float shininess = 0.0f, strength = 0.0f;
+    if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && std::isfinite(shininess) && shininess > 0.0f) {
+        if (m.Get(AI_MATKEY_SHININESS_STRENGTH, strength) != AI_SUCCESS || !std::isfinite(strength)) strength = 1.0f;
+        strength = std::clamp(strength, 0.0f, 1.0f);
+        mat.shininess = std::clamp(shininess / 100.0f * 128.0f, 0.0f, 128.0f);
+        mat.specular = glm::vec4(glm::vec3(mat.specular) * strength, 1.0f);
+    } else {
+        mat.specular = glm::vec4(0, 0, 0, 1);
+        mat.shininess = 0.0f;
+    }
+    float opacity = 1.0f;
+    if (m.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && std::isfinite(opacity) && opacity < 1.0f) {
+        opacity = std::clamp(opacity, 0.0f, 1.0f);
+        mat.diffuse.a = opacity;
+        out.state.blend = true;
+        out.state.depthMask = false;
+    }
+    int shading = 0;
+    if (m.Get(AI_MATKEY_SHADING_MODEL, shading) == AI_SUCCESS && shading == aiShadingMode_Flat) out.state.shadeModel = ShadeModel::Flat;
+    int two = 0;
+    if (m.Get(AI_MATKEY_TWOSIDED, two) == AI_SUCCESS && two) out.twoSided = true;
+    int wire = 0;
+    if (m.Get(AI_MATKEY_ENABLE_WIREFRAME, wire) == AI_SUCCESS && wire) out.state.polygonFront = out.state.polygonBack = PolygonMode::Line;
+    out.state.normalize = true;  // node matrices may scale (test1.3ds: 0.1): GL_NORMALIZE keeps lighting right
+    aiString tex;
+    if (m.GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS && tex.length > 0) {
+        int mode = aiTextureMapMode_Wrap;
+        m.Get(AI_MATKEY_MAPPINGMODE_U(aiTextureType_DIFFUSE, 0), mode);
+        const Texture::Wrap wrap = mode == aiTextureMapMode_Mirror ? Texture::Wrap::MirroredRepeat
+                                   : (mode == aiTextureMapMode_Clamp || mode == aiTextureMapMode_Decal) ? Texture::Wrap::ClampToEdge
+                                                                                                          : Texture::Wrap::Repeat;
+        std::string note;
+        out.texture = textures.find(tex.C_Str(), wrap, note);
+        if (!note.empty()) notes.push_back("material '" + out.name + "': " + note);
+    }
+    return out;
+}
+
+struct Builder {
+    const aiScene& ai;
+    std::string file;
+    std::vector<std::shared_ptr<const Mesh>> meshes;
+    std::vector<MaterialOut> materials;
+    std::vector<std::pair<std::string, anim::Trs>> rest;
+    std::size_t nodes = 0;
+    Status error;
+
+    Status fail(const std::string& what) { if (error.ok()) error = Status::error(file + ": " + what); return error; }
+
+    Status convertMeshes() {
+        for (unsigned i = 0; i < ai.mNumMeshes; i++) {
+            const aiMesh* am = ai.mMeshes[i];
+            const std::string where = "mesh " + std::to_string(i) + (am && am->mName.length ? " ('" + std::string(am->mName.C_Str()) + "')" : "");
+            if (!am || !am->mVertices || am->mNumVertices == 0 || am->mNumFaces == 0 || !am->mFaces) return fail(where + " has no vertices or faces");
+            if (am->mMaterialIndex >= ai.mNumMaterials) return fail(where + " uses material " + std::to_string(am->mMaterialIndex) + " of " + std::to_string(ai.mNumMaterials));
+            Mesh m;
+            m.name = am->mName.C_Str();
+            m.mode = Prim::Triangles;
+            m.positions.reserve(am->mNumVertices);
+            for (unsigned v = 0; v < am->mNumVertices; v++) {
+                if (!sane(am->mVertices[v])) return fail(where + ", vertex " + std::to_string(v) + ": position is not a finite number (NaN, Inf or beyond 1e30)");
+                m.positions.emplace_back(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z, 1.0f);
+            }
+            if (am->mNormals) {
+                m.normals.reserve(am->mNumVertices);
+                for (unsigned v = 0; v < am->mNumVertices; v++) {
+                    const aiVector3D& n = am->mNormals[v];  // degenerate faces can give NaN normals: zero them
+                    m.normals.push_back(finite(n) ? glm::vec3(n.x, n.y, n.z) : glm::vec3(0.0f));
+                }
+            }
+            if (am->mTextureCoords[0]) {
+                m.texcoords.reserve(am->mNumVertices);
+                for (unsigned v = 0; v < am->mNumVertices; v++) {
+                    const aiVector3D& t = am->mTextureCoords[0][v];
+                    if (!sane(t)) return fail(where + ", vertex " + std::to_string(v) + ": texture coordinate is not a finite number");
+                    m.texcoords.emplace_back(t.x, t.y);
+                }
+            }
+            m.indices.reserve(std::size_t(am->mNumFaces) * 3);
+            for (unsigned f = 0; f < am->mNumFaces; f++) {
+                const aiFace& face = am->mFaces[f];
+                if (face.mNumIndices != 3 || !face.mIndices) return fail(where + ", face " + std::to_string(f) + ": " + std::to_string(face.mNumIndices) + " corners, expected a triangle");
+                for (int k = 0; k < 3; k++) {
+                    if (face.mIndices[k] >= am->mNumVertices)
+                        return fail(where + ", face " + std::to_string(f) + ": vertex index " + std::to_string(face.mIndices[k]) + " out of range (" + std::to_string(am->mNumVertices) + " vertices)");
+                    m.indices.push_back(face.mIndices[k]);
+                }
+            }
+            meshes.push_back(finish(std::move(m)));
+        }
+        return {};
+    }
+
+    Status convertNode(const aiNode* an, Node& out, int depth, std::set<const aiNode*>& seen) {
+        if (!an) return fail("a node is missing");
+        if (!seen.insert(an).second) return fail("node '" + std::string(an->mName.C_Str()) + "' appears twice in the hierarchy (cycle or shared node)");
+        if (depth > kMaxDepth) return fail("node '" + std::string(an->mName.C_Str()) + "' is nested " + std::to_string(depth) + " deep; at most " + std::to_string(kMaxDepth) + " levels are drawable (the GL matrix stack)");
+        if (++nodes > kMaxNodes) return fail("more than " + std::to_string(kMaxNodes) + " nodes");
+        out.name = an->mName.C_Str();
+        if (!finite(an->mTransformation)) return fail("node '" + out.name + "': transformation is not finite");
+        if (!an->mTransformation.IsIdentity()) out.ops.push_back(Op::multMatrix(columnMajor(an->mTransformation)));
+        {
+            aiVector3D s, p;
+            aiQuaternion r;
+            an->mTransformation.Decompose(s, r, p);
+            anim::Trs trs;
+            trs.t = {p.x, p.y, p.z};
+            trs.r = glm::quat(r.w, r.x, r.y, r.z);
+            trs.s = {s.x, s.y, s.z};
+            if (std::isfinite(trs.r.w) && std::isfinite(trs.s.x) && std::isfinite(trs.s.y) && std::isfinite(trs.s.z)) rest.emplace_back(out.name, trs);
+        }
+        if (an->mNumMeshes && !an->mMeshes) return fail("node '" + out.name + "': mesh list missing");
+        for (unsigned k = 0; k < an->mNumMeshes; k++) {
+            const unsigned mi = an->mMeshes[k];
+            if (mi >= meshes.size()) return fail("node '" + out.name + "' uses mesh " + std::to_string(mi) + " of " + std::to_string(meshes.size()));
+            const MaterialOut& mo = materials[ai.mMeshes[mi]->mMaterialIndex];
+            Node* target = &out;
+            if (an->mNumMeshes > 1) {   // assimp split the object by material: one child per part
+                if (depth + 1 > kMaxDepth) return fail("node '" + out.name + "' is nested too deep for its material parts");
+                target = &out.add(Node{});
+                target->name = out.name + "#" + mo.name;
+            }
+            target->mesh = meshes[mi];
+            target->front = target->back = mo.material;
+            target->state = mo.state;
+            if (mo.texture && !meshes[mi]->texcoords.empty()) target->texture = mo.texture;
+        }
+        if (an->mNumChildren && !an->mChildren) return fail("node '" + out.name + "': child list missing");
+        out.children.reserve(out.children.size() + an->mNumChildren);
+        for (unsigned c = 0; c < an->mNumChildren; c++) {
+            Node child;
+            LOCKSTEP_TRY(convertNode(an->mChildren[c], child, depth + 1, seen));
+            out.children.push_back(std::move(child));
+        }
+        return {};
+    }
+};
+
+// Strictly increasing times (duplicates: the later key wins), all finite.
+template <class K, class F>
+bool addKeys(const K* keys, unsigned n, double tps, anim::Channel& ch, F value) {
+    for (unsigned k = 0; k < n; k++) {
+        const double t = keys[k].mTime / tps;
+        const glm::vec4 v = value(keys[k].mValue);
+        if (!std::isfinite(t) || !std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || !std::isfinite(v.w)) return false;
+        if (!ch.times.empty() && float(t) <= ch.times.back()) {
+            if (float(t) == ch.times.back()) { ch.values.back() = v; continue; }
+            return false;  // out of order: assimp sorts 3DS keys, so this is a broken file
+        }
+        ch.times.push_back(float(t));
+        ch.values.push_back(v);
+    }
+    return true;
+}
+
+Node* findNode(Node& n, const std::string& name) {
+    if (n.name == name) return &n;
+    for (Node& c : n.children)
+        if (Node* f = findNode(c, name)) return f;
+    return nullptr;
+}
+
+void bounds(const Node& n, const Mat4& parent, const EvalContext& ctx, glm::dvec3& lo, glm::dvec3& hi, bool& any) {
+    Ops ops = n.ops;
+    if (n.animate) { Ops more = n.animate(ctx); ops.insert(ops.end(), more.begin(), more.end()); }
+    const Mat4 m = matrixOf(ops, parent);
+    if (n.mesh)
+        for (const glm::vec4& p : n.mesh->positions) {
+            const glm::dvec3 w = glm::dvec3(glm::vec3(m * p));
+            if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z)) continue;
+            lo = any ? glm::min(lo, w) : w;
+            hi = any ? glm::max(hi, w) : w;
+            any = true;
+        }
+    for (const Node& c : n.children) bounds(c, m, ctx, lo, hi, any);
+}
+
+glm::dvec3 yUp(glm::vec3 z) { return {z.x, z.z, -z.y}; }  // 3DS world (z up) -> the scene's y-up world
+
+Status importImpl(const std::string& path, Scene& out) {
+    std::error_code ec;
+    const fs::path file(path);
+    const fs::path folder = fs::canonical(fs::absolute(file, ec).parent_path(), ec);
+    if (ec) return Status::error(path + ": cannot resolve the model's folder (" + ec.message() + ")");
+    std::vector<std::uint8_t> bytes;
+    LOCKSTEP_TRY(readLimited(file, path, bytes));
+
+    Scan scan;
+    LOCKSTEP_TRY(ChunkScanner(bytes, scan).run(path));
+
+    Assimp::Importer importer;
+    importer.SetIOHandler(new FolderIOSystem(folder, bytes));  // the importer owns and deletes it
+    // Triangulate: 3DS faces are triangles already (kept as they are). JoinIdenticalVertices re-shares
+    // the corners assimp unshares; TransformUVCoords bakes the map's tiling/offset/rotation into the UVs.
+    // No normals are generated: assimp's 3DS loader already computes them from the smoothing groups.
+    const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_TransformUVCoords;
+    const aiScene* ai = importer.ReadFile(kVirtualName, flags);
+    if (!ai) {
+        std::string why = importer.GetErrorString();
+        if (why.empty()) why = "assimp could not read it";
+        return Status::error(path + ": " + why + (scan.firstProblem.empty() ? "" : " (first structural problem: " + scan.firstProblem + ")"));
+    }
+    if ((ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !ai->mRootNode) return Status::error(path + ": the file has no complete scene");
+    if (ai->mNumMeshes == 0 || !ai->mMeshes) return Status::error(path + ": no meshes");
+    if (ai->mNumMaterials == 0 || !ai->mMaterials) return Status::error(path + ": no materials");
+
+    Builder b{*ai, path, {}, {}, {}, 0, {}};
+    std::vector<std::string> notes;
+    TextureFinder textures(folder);
+    for (unsigned i = 0; i < ai->mNumMaterials; i++) {
+        if (!ai->mMaterials[i]) return Status::error(path + ": material " + std::to_string(i) + " is missing");
+        b.materials.push_back(convertMaterial(*ai->mMaterials[i], textures, notes));
+    }
+    LOCKSTEP_TRY(b.convertMeshes());
+
+    Scene s;
+    s.name = file.stem().string();
+    std::set<const aiNode*> seen;
+    LOCKSTEP_TRY(b.convertNode(ai->mRootNode, s.root, 1, seen));
+    for (const MaterialOut& m : b.materials) if (m.twoSided) s.lightModel.twoSide = true;
+
+    // --- animation: the keyframer's tracks, LINEAR, frames -> seconds ---
+    anim::Clip clip;
+    clip.name = "3DS keyframer";
+    double tps = kDefaultFps;
+    if (ai->mNumAnimations && ai->mAnimations && ai->mAnimations[0]) {
+        const aiAnimation& a = *ai->mAnimations[0];
+        if (std::isfinite(a.mTicksPerSecond) && a.mTicksPerSecond > 0) tps = a.mTicksPerSecond;
+        clip.name = a.mName.C_Str();
+        for (unsigned c = 0; c < a.mNumChannels && a.mChannels; c++) {
+            const aiNodeAnim* na = a.mChannels[c];
+            if (!na) continue;
+            const std::string node = na->mNodeName.C_Str();
+            const std::string where = "animation channel of node '" + node + "'";
+            anim::Channel t, r, sc;
+            t.node = r.node = sc.node = node;
+            t.path = anim::Path::Translation; r.path = anim::Path::Rotation; sc.path = anim::Path::Scale;
+            auto vec = [](const aiVector3D& v) { return glm::vec4(v.x, v.y, v.z, 0.0f); };
+            auto quat = [](const aiQuaternion& q) {
+                const glm::quat g = glm::normalize(glm::quat(q.w, q.x, q.y, q.z));
+                return glm::vec4(g.x, g.y, g.z, g.w);
+            };
+            if ((na->mNumPositionKeys && !na->mPositionKeys) || (na->mNumRotationKeys && !na->mRotationKeys) || (na->mNumScalingKeys && !na->mScalingKeys))
+                return Status::error(path + ": " + where + " is missing its keys");
+            if (!addKeys(na->mPositionKeys, na->mNumPositionKeys, tps, t, vec)) return Status::error(path + ": " + where + ": position keys are not finite or not in time order");
+            if (!addKeys(na->mRotationKeys, na->mNumRotationKeys, tps, r, quat)) return Status::error(path + ": " + where + ": rotation keys are not finite (or a zero quaternion) or not in time order");
+            if (!addKeys(na->mScalingKeys, na->mNumScalingKeys, tps, sc, vec)) return Status::error(path + ": " + where + ": scale keys are not finite or not in time order");
+            for (anim::Channel* ch : {&t, &r, &sc}) if (!ch->times.empty()) clip.channels.push_back(std::move(*ch));
+        }
+    }
+
+    // --- camera: the first camera chunk; eye/target/roll/FOV from the keyframer at frame 0 ---
+    bool haveCamera = false;
+    glm::dvec3 eye{0}, center{0}, up{0, 1, 0};
+    double fovy = 35.0;
+    if (!scan.cameras.empty()) {
+        const CameraChunk& cam = scan.cameras.front();
+        const KfNode* camNode = nullptr;
+        const KfNode* tgtNode = nullptr;
+        for (const KfNode& n : scan.cameraNodes) if (n.name == cam.name && !camNode) camNode = &n;
+        for (const KfNode& n : scan.targetNodes) if (n.name == cam.name && !tgtNode) tgtNode = &n;
+        glm::vec3 e = cam.position, t = cam.target;
+        float roll = cam.roll;
+        double fov = cam.lens > 0.0f && std::isfinite(cam.lens) ? 2400.0 / cam.lens : 45.0;  // 3DS lens (mm) -> degrees, as assimp and lib3ds
+        if (camNode && camNode->parent < 0 && !camNode->position.empty()) e = camNode->position.front().v;
+        if (camNode && !camNode->roll.empty()) roll = camNode->roll.front().v;
+        if (camNode && !camNode->fov.empty()) fov = camNode->fov.front().v;
+        if (tgtNode && tgtNode->parent < 0 && !tgtNode->position.empty()) t = tgtNode->position.front().v;
+        const bool ok = std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.z) && std::isfinite(t.x) && std::isfinite(t.y) &&
+                        std::isfinite(t.z) && std::isfinite(roll) && std::isfinite(fov) && glm::length(glm::dvec3(t - e)) > 1e-6;
+        if (ok) {
+            haveCamera = true;
+            eye = yUp(e);
+            center = yUp(t);
+            fovy = std::clamp(fov, 1.0, 170.0);
+            // Up: world +z (3DS), or -x when looking straight along z (lib3ds_matrix_camera), turned
+            // by the roll angle about the view direction (right-handed, as lib3ds does).
+            const glm::dvec3 d = glm::normalize(center - eye);
+            glm::dvec3 u0 = (std::fabs(e.x - t.x) > 0 || std::fabs(e.y - t.y) > 0) ? glm::dvec3(0, 1, 0) : glm::dvec3(-1, 0, 0);
+            u0 = glm::normalize(u0 - d * glm::dot(u0, d));
+            const double rr = double(roll) * 3.14159265358979323846 / 180.0;
+            up = std::cos(rr) * u0 + std::sin(rr) * glm::cross(d, u0);
+            // The target as a node (so its track is evaluated like the camera node's): under the root.
+            if (tgtNode && tgtNode->parent < 0 && !tgtNode->position.empty()) {
+                Node tn;
+                tn.name = cam.name + ".Target";
+                if (!findNode(s.root, tn.name)) {
+                    anim::Channel ch;
+                    ch.node = tn.name;
+                    ch.path = anim::Path::Translation;
+                    bool good = true;
+                    for (const Key3& k : tgtNode->position) {
+                        const double tt = k.frame / tps;
+                        if (!std::isfinite(k.v.x) || !std::isfinite(k.v.y) || !std::isfinite(k.v.z)) { good = false; break; }
+                        if (!ch.times.empty() && float(tt) <= ch.times.back()) { if (float(tt) == ch.times.back()) ch.values.back() = glm::vec4(k.v, 0); continue; }
+                        ch.times.push_back(float(tt));
+                        ch.values.emplace_back(k.v, 0.0f);
+                    }
+                    if (good) {
+                        s.root.add(std::move(tn));
+                        if (ch.times.size() > 1) clip.channels.push_back(std::move(ch));
+                        else findNode(s.root, cam.name + ".Target")->ops.push_back(Op::translate(ch.values[0].x, ch.values[0].y, ch.values[0].z));
+                    }
+                }
+            }
+        } else {
+            notes.push_back("camera '" + cam.name + "' is degenerate (eye = target or not finite): default framing");
+        }
+    }
+
+    if (!clip.channels.empty()) {
+        const std::vector<std::string> missing = anim::bindClip(s, clip, b.rest, true);
+        if (!missing.empty()) notes.push_back(std::to_string(missing.size()) + " animation channel(s) name no node (ignored)");
+    }
+    const double clipSeconds = clip.duration();
+    s.duration = clipSeconds > 0.0 ? clipSeconds : 1.0;
+
+    // --- framing: the bounding box over the clip (9 samples) gives the default camera and the clip planes ---
+    glm::dvec3 lo{0}, hi{0};
+    bool any = false;
+    const ControlValues none;
+    const int samples = clip.channels.empty() ? 1 : 9;
+    for (int k = 0; k < samples; k++) {
+        EvalContext ctx{samples == 1 ? 0.0 : s.duration * k / (samples - 1) * 0.999, &s.controls, &none};
+        bounds(s.root, Mat4(1.0f), ctx, lo, hi, any);
+    }
+    if (!any) return Status::error(path + ": no drawable vertices");
+    const glm::dvec3 mid = (lo + hi) * 0.5;
+    double radius = glm::length(hi - lo) * 0.5;
+    if (!(radius > 1e-9)) radius = 1.0;
+    if (!std::isfinite(radius)) return Status::error(path + ": the model's extent is not finite");
+    Camera& c = s.camera;
+    if (haveCamera) {
+        c.fovy = fovy;
+        c.eye = eye;
+        c.center = center;
+        c.up = up;
+        // The keyframer moves the camera and its target: follow both nodes' world positions.
+        const std::string camName = scan.cameras.front().name;
+        const bool camNodeExists = findNode(s.root, camName) != nullptr, targetExists = findNode(s.root, camName + ".Target") != nullptr;
+        if (!clip.channels.empty() && (camNodeExists || targetExists)) {
+            const Camera rest = c;
+            s.cameraDriver = [rest, camName, camNodeExists, targetExists](const Scene& sc, const EvalContext& ctx) {
+                Camera cam = rest;
+                const ControlValues none;
+                const ControlValues& v = ctx.values ? *ctx.values : none;
+                // The rest pose is frame 0; each node's motion since frame 0 moves the eye / centre.
+                auto moved = [&](const std::string& node, glm::dvec3& p) {
+                    Mat4 m0, m;
+                    if (worldTransform(sc, node, 0.0, v, m0) && worldTransform(sc, node, ctx.time, v, m))
+                        p += glm::dvec3(transformPoint(m, {0, 0, 0, 1})) - glm::dvec3(transformPoint(m0, {0, 0, 0, 1}));
+                };
+                if (camNodeExists) moved(camName, cam.eye);
+                if (targetExists) moved(camName + ".Target", cam.center);
+                const glm::dvec3 d = cam.center - cam.eye;
+                if (!(glm::length(d) > 1e-9) || !std::isfinite(d.x + d.y + d.z)) return rest;
+                // keep the rest roll: the up vector re-orthogonalised against the new direction
+                const glm::dvec3 dn = glm::normalize(d);
+                glm::dvec3 u = rest.up - dn * glm::dot(rest.up, dn);
+                cam.up = glm::length(u) > 1e-9 ? glm::normalize(u) : rest.up;
+                return cam;
+            };
+        }
+    } else {
+        c.fovy = 35.0;
+        const double dist = radius / std::sin(c.fovy * 0.5 * 3.14159265358979323846 / 180.0) * 1.05;
+        c.center = mid;
+        c.eye = mid + glm::normalize(glm::dvec3(0.55, 0.45, 1.0)) * dist;
+        c.up = {0, 1, 0};
+    }
+    const double distToMid = glm::length(mid - c.eye);
+    c.zFar = distToMid + radius * 1.5;
+    c.zNear = std::max(distToMid - radius * 1.5, c.zFar / 1000.0);
+
+    // --- default lights (the file's own lights are not imported): a directional key light above
+    // and to the left of the camera and a dim fill from the lower right, both in eye space (they
+    // move with the camera); GL's default global ambient 0.2 ---
+    Light key;
+    key.enabled = true;
+    key.ambient = {0.0f, 0.0f, 0.0f, 1.0f};
+    key.diffuse = {0.85f, 0.85f, 0.85f, 1.0f};
+    key.specular = {0.6f, 0.6f, 0.6f, 1.0f};
+    key.position = {-0.3f, 0.45f, 1.0f, 0.0f};
+    key.modelview = {Op::identity()};
+    Light fill = key;
+    fill.diffuse = {0.3f, 0.3f, 0.3f, 1.0f};
+    fill.specular = {0.0f, 0.0f, 0.0f, 1.0f};
+    fill.position = {0.6f, -0.2f, 0.5f, 0.0f};
+    s.lights.push_back(key);
+    s.lights.push_back(fill);
+    s.clearColor = {0.18f, 0.2f, 0.24f, 1.0f};
+
+    std::size_t textured = 0;
+    for (const MaterialOut& m : b.materials) if (m.texture) textured++;
+    s.description = "3DS file " + file.filename().string() + ": " + std::to_string(ai->mNumMeshes) + " meshes, " + std::to_string(ai->mNumMaterials) +
+                    " materials (" + std::to_string(textured) + " textured)" + (clip.channels.empty() ? ", static" : ", animated " + std::to_string(s.duration) + " s") +
+                    (haveCamera ? ", file camera" : ", default camera");
+    for (const std::string& n : notes) s.description += "; " + n;
+    out = std::move(s);
+    return {};
+}
+
+}  // namespace
+
+Status import3ds(const std::string& path, Scene& out) {
+    try {
+        return importImpl(path, out);
+    } catch (const std::bad_alloc&) {
+        return Status::error(path + ": out of memory while reading it (the file's counts are probably corrupt)");
+    } catch (const std::exception& e) {
+        return Status::error(path + ": " + e.what());
+    } catch (...) {
+        return Status::error(path + ": unexpected error while reading it");
+    }
+}
+
+}  // namespace lockstep::core::io
