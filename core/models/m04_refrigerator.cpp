@@ -1,5 +1,6 @@
 // core/models/m04_refrigerator.cpp — variant 4: a refrigerator whose doors open and close (cabinet -> doors -> handles, bins -> bottles).
 #include "core/models.h"
+#include "core/models/parts.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,97 +15,7 @@
 namespace lockstep::core::models {
 
 namespace {
-
-using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
-
-// A lit material: ambient follows the diffuse colour, specular and shininess give the finish.
-[[maybe_unused]] Material mat(glm::vec3 diffuse, glm::vec3 specular, float shininess, float ambientScale = 0.6f) {
-    Material m;
-    m.ambient = glm::vec4(diffuse * ambientScale, 1.0f);
-    m.diffuse = glm::vec4(diffuse, 1.0f);
-    m.specular = glm::vec4(specular, 1.0f);
-    m.shininess = shininess;
-    return m;
-}
-// A self-lit material (lamps, screens, embers).
-[[maybe_unused]] Material glow(glm::vec3 diffuse, glm::vec3 emission) {
-    Material m = mat(diffuse, {0.3f, 0.3f, 0.3f}, 20.0f, 0.3f);
-    m.emission = glm::vec4(emission, 1.0f);
-    return m;
-}
-// Glass-like: drawn blended (alpha in the diffuse), see glassy().
-[[maybe_unused]] Material glassMat(glm::vec3 diffuse, float alpha, float shininess = 100.0f) {
-    Material m = mat(diffuse, {0.9f, 0.9f, 0.9f}, shininess, 0.4f);
-    m.ambient.a = alpha;
-    m.diffuse.a = alpha;
-    return m;
-}
-
-[[maybe_unused]] Node group(std::string name, Ops ops = {}) {
-    Node n;
-    n.name = std::move(name);
-    n.ops = std::move(ops);
-    return n;
-}
-[[maybe_unused]] Node part(std::string name, Mesh mesh, const Material& m, Ops ops = {}, Submission sub = Submission::BufferObject) {
-    Node n = group(std::move(name), std::move(ops));
-    n.mesh = finish(std::move(mesh));
-    n.front = m;
-    n.submission = sub;
-    n.state.normalize = true;
-    return n;
-}
-// Transparent parts: blended, no depth writes (evaluate() sorts them last, back to front).
-[[maybe_unused]] Node glassy(Node n) {
-    n.state.blend = true;
-    n.state.depthMask = false;
-    return n;
-}
-
-[[maybe_unused]] glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)); }
-[[maybe_unused]] glm::mat4 R(float deg, float x, float y, float z) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), glm::vec3(x, y, z)); }
-[[maybe_unused]] Mesh moved(Mesh m, const glm::mat4& xf) { transform(m, xf); return m; }
-[[maybe_unused]] Mesh boxAt(glm::vec3 size, glm::vec3 centre, Prim mode = Prim::Triangles) { return moved(box(size, mode), T(centre.x, centre.y, centre.z)); }
-[[maybe_unused]] void add(Mesh& into, const Mesh& m) { append(into, m); }
-// Joins two non-indexed meshes of the same list mode (Quads, Triangles) without expanding them.
-[[maybe_unused]] void concat(Mesh& into, const Mesh& m) {
-    if (into.positions.empty()) { into = m; into.id = 0; return; }
-    into.positions.insert(into.positions.end(), m.positions.begin(), m.positions.end());
-    into.normals.insert(into.normals.end(), m.normals.begin(), m.normals.end());
-}
-// A round rod (cylinder) from a to b.
-[[maybe_unused]] Mesh rod(glm::vec3 a, glm::vec3 b, float r, int segments = 8, bool caps = true) {
-    const glm::vec3 d = b - a;
-    const float len = glm::length(d);
-    Mesh m = cylinder(r, len, segments, caps, true);
-    const glm::vec3 y(0, 1, 0), dir = d / len;
-    const glm::vec3 axis = glm::cross(y, dir);
-    const float s = glm::length(axis), c = glm::dot(y, dir);
-    glm::mat4 rot(1.0f);
-    if (s > 1e-6f) rot = glm::rotate(glm::mat4(1.0f), std::atan2(s, c), axis / s);
-    else if (c < 0) rot = R(180, 1, 0, 0);
-    transform(m, T(a.x, a.y, a.z) * rot);
-    return m;
-}
-
-// Key light: directional, world-fixed, from the front-left-top; fill: positional, warm, right.
-[[maybe_unused]] Light keyLight(glm::vec3 dir = {-0.5f, 1.0f, 0.8f}) {
-    Light l = gl0();
-    l.position = glm::vec4(dir, 0.0f);
-    l.ambient = {0.1f, 0.1f, 0.1f, 1.0f};
-    l.diffuse = {0.78f, 0.78f, 0.74f, 1.0f};
-    l.specular = {0.6f, 0.6f, 0.6f, 1.0f};
-    return l;
-}
-[[maybe_unused]] Light fillLight(glm::vec3 pos, float k = 1.0f) {
-    Light l;
-    l.enabled = true;
-    l.position = glm::vec4(pos, 1.0f);
-    l.diffuse = glm::vec4(0.35f * k, 0.3f * k, 0.24f * k, 1.0f);
-    l.specular = glm::vec4(0.25f * k, 0.22f * k, 0.2f * k, 1.0f);
-    return l;
-}
+using namespace parts;
 
 constexpr float kW = 0.70f, kD = 0.66f, kH = 1.80f, kFootH = 0.04f, kWall = 0.035f;
 constexpr float kSplit = 1.25f;  // top of the fridge compartment (freezer above), from the cabinet's bottom
