@@ -14,6 +14,7 @@
 #include "core/animation.h"
 #include "core/geometry.h"
 #include "core/models.h"
+#include "core/models/basics.h"
 
 namespace lockstep::core::models {
 
@@ -22,30 +23,7 @@ namespace {
 using namespace geometry;
 constexpr double kPi = 3.14159265358979323846;
 
-Material mat(glm::vec3 d, glm::vec3 s, float sh, float amb = 0.6f, float alpha = 1.0f, glm::vec3 e = {0, 0, 0}) {
-    Material m;
-    m.ambient = glm::vec4(d * amb, 1.0f);
-    m.diffuse = glm::vec4(d, alpha);
-    m.specular = glm::vec4(s, 1.0f);
-    m.emission = glm::vec4(e, 1.0f);
-    m.shininess = sh;
-    return m;
-}
-
-Node part(std::string name, Mesh mesh, const Material& m, Ops ops = {}, Submission sub = Submission::BufferObject) {
-    Node n;
-    n.name = std::move(name);
-    n.mesh = finish(std::move(mesh));
-    n.front = m;
-    n.ops = std::move(ops);
-    n.submission = sub;
-    n.state.normalize = true;
-    return n;
-}
-
-void transparent(Node& n) { n.state.blend = true; n.state.depthMask = false; }
-
-Mesh moved(Mesh m, const glm::mat4& xf) { transform(m, xf); return m; }
+using namespace basics;
 glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
 glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
