@@ -304,6 +304,60 @@ TEST(Import3ds, TargetCameraAnimCameraMoves) {
     EXPECT_GT(diff, 0.1f) << "the roll track does not turn the camera node";
 }
 
+// Fraction of the scene's vertices inside the clip volume at `time` (all draws, GL's -w..w box).
+double insideFraction(const Scene& s, double time) {
+    const auto f = lockstep::core::evaluate(s, time, {}, 64, 64);
+    std::size_t in = 0, all = 0;
+    for (const auto& d : f.draws) {
+        const auto m = lockstep::core::drawMatrices(f, d);
+        for (const glm::vec4& p : d.mesh->positions) {
+            const glm::vec4 c = m.mvp * p;
+            all++;
+            if (c.w > 0 && std::fabs(c.x) <= c.w && std::fabs(c.y) <= c.w && std::fabs(c.z) <= c.w) in++;
+        }
+    }
+    return all ? double(in) / double(all) : 0.0;
+}
+
+// The view's up vector (gluLookAt's third argument) at `time`.
+glm::dvec3 viewUp(const Scene& s, double time, glm::dvec3* dir = nullptr) {
+    const auto v = lockstep::core::evaluate(s, time, {}, 64, 64).view.at(0);
+    if (dir) *dir = glm::normalize(glm::dvec3(v.v[3] - v.v[0], v.v[4] - v.v[1], v.v[5] - v.v[2]));
+    return glm::dvec3(v.v[6], v.v[7], v.v[8]);
+}
+
+TEST(Import3ds, CameraRollAnimSeesTheBoxAndRolls) {
+    LOCKSTEP_REQUIRE_TESTDATA();
+    Scene s;
+    ASSERT_TRUE(import3ds(sample("CameraRollAnim.3ds"), s).ok());
+    // The camera looks straight at the box: every vertex is inside the clip volume all clip long
+    // (near/far follow the bounding sphere; they were once left at the defaults, which clipped it all).
+    for (int k = 0; k <= 8; k++) EXPECT_DOUBLE_EQ(insideFraction(s, s.duration * k / 8.0), 1.0) << "t = " << s.duration * k / 8.0;
+    // Roll keys: frame 0 -0.0532 deg, frame 120 -77.305 deg; at frame 60 (2 s) linear gives -38.679 deg.
+    EXPECT_NEAR(s.duration, 4.0, 1e-6);
+    glm::dvec3 d0, d1;
+    const glm::dvec3 u0 = viewUp(s, 0.0, &d0), u1 = viewUp(s, 2.0, &d1);
+    EXPECT_NEAR(glm::length(d0 - d1), 0.0, 1e-9) << "the camera and its target do not move in this file";
+    const double turned = std::atan2(glm::dot(glm::cross(u0, u1), d0), glm::dot(u0, u1)) * 180.0 / 3.14159265358979323846;
+    EXPECT_NEAR(turned, -38.679 - -0.0532, 0.01);  // right-handed about the view direction
+    const glm::dvec3 u3 = viewUp(s, 3.0);
+    EXPECT_NEAR(std::atan2(glm::dot(glm::cross(u0, u3), d0), glm::dot(u0, u3)) * 180.0 / 3.14159265358979323846, (-77.305 + 0.0532) * 0.75, 0.01);
+    // The loop: at t = duration the roll is back at frame 0's.
+    EXPECT_NEAR(glm::length(viewUp(s, s.duration) - u0), 0.0, 1e-9);
+    // FOV track (one key, 45 deg) -> gluPerspective's fovy.
+    EXPECT_DOUBLE_EQ(lockstep::core::evaluate(s, 1.0, {}, 64, 64).projection.at(0).v[0], 45.0);
+}
+
+TEST(Import3ds, TargetCameraAnimKeepsTheBoxInView) {
+    LOCKSTEP_REQUIRE_TESTDATA();
+    Scene s;
+    ASSERT_TRUE(import3ds(sample("TargetCameraAnim.3ds"), s).ok());
+    // As authored, the camera sits level with the box's base and aims past its left edge, so frame 0
+    // shows one corner (measured: 9 of 24 vertices inside); as the camera rises and the target
+    // slides, part of the box stays in view.
+    for (int k = 0; k <= 8; k++) EXPECT_GT(insideFraction(s, s.duration * k / 8.0), 0.0) << "t = " << s.duration * k / 8.0;
+}
+
 TEST(Import3ds, FelsIsStatic) {
     LOCKSTEP_REQUIRE_TESTDATA();
     Scene s;

@@ -86,13 +86,7 @@ TEST(FileParity, EverySampleFileAgreesOnBothBackends) {
             // Something was drawn: the backends agreeing on an empty picture proves nothing.
             std::size_t covered = 0;
             for (float d : gl.depth) covered += d < 1.0f ? 1 : 0;
-            // Known defect (open): the two 3DS files with target cameras are seen through the file's
-            // camera, and that view misses the model (empty or a corner) — the camera conversion in
-            // core/io/import_3ds.cpp is wrong for them. Parity is still checked; coverage is not.
-            const bool knownBadCamera = file.find("CameraRollAnim") != std::string::npos || file.find("TargetCameraAnim") != std::string::npos;
-            if (!knownBadCamera) {
-                EXPECT_GT(covered, 0u) << "nothing visible";
-            }
+            EXPECT_GT(covered, 0u) << "nothing visible";
             if (!cmp.pass()) {
                 std::string label = file + "-t" + std::to_string(t);
                 for (char& c : label) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';

@@ -567,6 +567,49 @@ void bounds(const Node& n, const Mat4& parent, const EvalContext& ctx, glm::dvec
 
 glm::dvec3 yUp(glm::vec3 z) { return {z.x, z.z, -z.y}; }  // 3DS world (z up) -> the scene's y-up world
 
+// A 3DS camera's roll and FOV tracks (seconds, degrees; at least one key each).
+struct CameraTracks {
+    std::vector<Key1> roll, fov;
+};
+
+// Piecewise-linear in time, held before the first and after the last key (3D Studio's keys are TCB
+// splines; Lockstep plays every 3DS track linearly, as it does assimp's position/rotation keys).
+double sampleKeys(const std::vector<Key1>& keys, double time) {
+    if (time <= keys.front().frame) return keys.front().v;
+    for (std::size_t k = 1; k < keys.size(); k++)
+        if (time < keys[k].frame) {
+            const double a = keys[k - 1].frame, b = keys[k].frame;
+            const double u = b > a ? (time - a) / (b - a) : 1.0;
+            return keys[k - 1].v + (keys[k].v - keys[k - 1].v) * u;
+        }
+    return keys.back().v;
+}
+
+// Clip planes around the model's bounding sphere as seen from the camera's eye.
+void clipPlanes(Camera& c, glm::dvec3 mid, double radius) {
+    const double distToMid = glm::length(mid - c.eye);
+    c.zFar = distToMid + radius * 1.5;
+    c.zNear = std::max(distToMid - radius * 1.5, c.zFar / 1000.0);
+}
+
+// The gluLookAt/gluPerspective camera of a 3DS target camera at `time` (y-up eye and target).
+// Up: world up (+z in the file, +y here), or -x when looking straight along it (as
+// lib3ds_matrix_camera does), made orthogonal to the view direction and turned by the roll angle
+// right-handed about the view direction.
+Camera fileCamera(glm::dvec3 eye, glm::dvec3 center, const CameraTracks& tracks, double time, glm::dvec3 mid, double radius) {
+    Camera c;
+    c.eye = eye;
+    c.center = center;
+    c.fovy = sampleKeys(tracks.fov, time);
+    const glm::dvec3 d = glm::normalize(center - eye);
+    glm::dvec3 u0 = std::fabs(d.x) > 0 || std::fabs(d.z) > 0 ? glm::dvec3(0, 1, 0) : glm::dvec3(-1, 0, 0);
+    u0 = glm::normalize(u0 - d * glm::dot(u0, d));
+    const double rr = sampleKeys(tracks.roll, time) * 3.14159265358979323846 / 180.0;
+    c.up = std::cos(rr) * u0 + std::sin(rr) * glm::cross(d, u0);
+    clipPlanes(c, mid, radius);
+    return c;
+}
+
 Status importImpl(const std::string& path, Scene& out) {
     std::error_code ec;
     const fs::path file(path);
@@ -639,10 +682,11 @@ Status importImpl(const std::string& path, Scene& out) {
         }
     }
 
-    // --- camera: the first camera chunk; eye/target/roll/FOV from the keyframer at frame 0 ---
+    // --- camera: the first camera chunk; eye/target from the keyframer at frame 0, roll and FOV
+    // tracks sampled at every time by the camera driver ---
     bool haveCamera = false;
-    glm::dvec3 eye{0}, center{0}, up{0, 1, 0};
-    double fovy = 35.0;
+    glm::dvec3 eye{0}, center{0};
+    CameraTracks tracks;
     if (!scan.cameras.empty()) {
         const CameraChunk& cam = scan.cameras.front();
         const KfNode* camNode = nullptr;
@@ -650,26 +694,23 @@ Status importImpl(const std::string& path, Scene& out) {
         for (const KfNode& n : scan.cameraNodes) if (n.name == cam.name && !camNode) camNode = &n;
         for (const KfNode& n : scan.targetNodes) if (n.name == cam.name && !tgtNode) tgtNode = &n;
         glm::vec3 e = cam.position, t = cam.target;
-        float roll = cam.roll;
-        double fov = cam.lens > 0.0f && std::isfinite(cam.lens) ? 2400.0 / cam.lens : 45.0;  // 3DS lens (mm) -> degrees, as assimp and lib3ds
+        tracks.roll = {{0.0, cam.roll}};
+        tracks.fov = {{0.0, cam.lens > 0.0f && std::isfinite(cam.lens) ? float(2400.0 / cam.lens) : 45.0f}};  // 3DS lens (mm) -> degrees, as assimp and lib3ds
         if (camNode && camNode->parent < 0 && !camNode->position.empty()) e = camNode->position.front().v;
-        if (camNode && !camNode->roll.empty()) roll = camNode->roll.front().v;
-        if (camNode && !camNode->fov.empty()) fov = camNode->fov.front().v;
+        if (camNode && !camNode->roll.empty()) tracks.roll = camNode->roll;
+        if (camNode && !camNode->fov.empty()) tracks.fov = camNode->fov;
         if (tgtNode && tgtNode->parent < 0 && !tgtNode->position.empty()) t = tgtNode->position.front().v;
-        const bool ok = std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.z) && std::isfinite(t.x) && std::isfinite(t.y) &&
-                        std::isfinite(t.z) && std::isfinite(roll) && std::isfinite(fov) && glm::length(glm::dvec3(t - e)) > 1e-6;
+        bool ok = std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.z) && std::isfinite(t.x) && std::isfinite(t.y) &&
+                  std::isfinite(t.z) && glm::length(glm::dvec3(t - e)) > 1e-6;
+        for (const std::vector<Key1>* keys : {&tracks.roll, &tracks.fov})
+            for (std::size_t k = 0; k < keys->size(); k++)
+                ok = ok && std::isfinite((*keys)[k].v) && (k == 0 || (*keys)[k].frame >= (*keys)[k - 1].frame);
+        for (Key1& k : tracks.fov) k.v = std::clamp(k.v, 1.0f, 170.0f);
+        for (std::vector<Key1>* keys : {&tracks.roll, &tracks.fov}) for (Key1& k : *keys) k.frame /= tps;  // frames -> seconds
         if (ok) {
             haveCamera = true;
             eye = yUp(e);
             center = yUp(t);
-            fovy = std::clamp(fov, 1.0, 170.0);
-            // Up: world +z (3DS), or -x when looking straight along z (lib3ds_matrix_camera), turned
-            // by the roll angle about the view direction (right-handed, as lib3ds does).
-            const glm::dvec3 d = glm::normalize(center - eye);
-            glm::dvec3 u0 = (std::fabs(e.x - t.x) > 0 || std::fabs(e.y - t.y) > 0) ? glm::dvec3(0, 1, 0) : glm::dvec3(-1, 0, 0);
-            u0 = glm::normalize(u0 - d * glm::dot(u0, d));
-            const double rr = double(roll) * 3.14159265358979323846 / 180.0;
-            up = std::cos(rr) * u0 + std::sin(rr) * glm::cross(d, u0);
             // The target as a node (so its track is evaluated like the camera node's): under the root.
             if (tgtNode && tgtNode->parent < 0 && !tgtNode->position.empty()) {
                 Node tn;
@@ -694,7 +735,7 @@ Status importImpl(const std::string& path, Scene& out) {
                 }
             }
         } else {
-            notes.push_back("camera '" + cam.name + "' is degenerate (eye = target or not finite): default framing");
+            notes.push_back("camera '" + cam.name + "' is degenerate (eye = target, or not finite): default framing");
         }
     }
 
@@ -702,7 +743,7 @@ Status importImpl(const std::string& path, Scene& out) {
         const std::vector<std::string> missing = anim::bindClip(s, clip, b.rest, true);
         if (!missing.empty()) notes.push_back(std::to_string(missing.size()) + " animation channel(s) name no node (ignored)");
     }
-    const double clipSeconds = clip.duration();
+    const double clipSeconds = std::max({clip.duration(), haveCamera ? tracks.roll.back().frame : 0.0, haveCamera ? tracks.fov.back().frame : 0.0});
     s.duration = clipSeconds > 0.0 ? clipSeconds : 1.0;
 
     // --- framing: the bounding box over the clip (9 samples) gives the default camera and the clip planes ---
@@ -721,34 +762,29 @@ Status importImpl(const std::string& path, Scene& out) {
     if (!std::isfinite(radius)) return Status::error(path + ": the model's extent is not finite");
     Camera& c = s.camera;
     if (haveCamera) {
-        c.fovy = fovy;
-        c.eye = eye;
-        c.center = center;
-        c.up = up;
-        // The keyframer moves the camera and its target: follow both nodes' world positions.
+        c = fileCamera(eye, center, tracks, 0.0, mid, radius);
+        // The keyframer moves the camera and its target, and turns and zooms it: follow both nodes'
+        // world positions and sample the roll and FOV tracks.
         const std::string camName = scan.cameras.front().name;
         const bool camNodeExists = findNode(s.root, camName) != nullptr, targetExists = findNode(s.root, camName + ".Target") != nullptr;
-        if (!clip.channels.empty() && (camNodeExists || targetExists)) {
+        if ((!clip.channels.empty() && (camNodeExists || targetExists)) || tracks.roll.size() > 1 || tracks.fov.size() > 1) {
             const Camera rest = c;
-            s.cameraDriver = [rest, camName, camNodeExists, targetExists](const Scene& sc, const EvalContext& ctx) {
-                Camera cam = rest;
+            const double loop = s.duration;  // the roll/FOV tracks loop with the clip
+            s.cameraDriver = [rest, eye, center, tracks, mid, radius, camName, camNodeExists, targetExists, loop](const Scene& sc, const EvalContext& ctx) {
                 const ControlValues none;
                 const ControlValues& v = ctx.values ? *ctx.values : none;
                 // The rest pose is frame 0; each node's motion since frame 0 moves the eye / centre.
-                auto moved = [&](const std::string& node, glm::dvec3& p) {
+                auto moved = [&](const std::string& node, glm::dvec3 p) {
                     Mat4 m0, m;
                     if (worldTransform(sc, node, 0.0, v, m0) && worldTransform(sc, node, ctx.time, v, m))
                         p += glm::dvec3(transformPoint(m, {0, 0, 0, 1})) - glm::dvec3(transformPoint(m0, {0, 0, 0, 1}));
+                    return p;
                 };
-                if (camNodeExists) moved(camName, cam.eye);
-                if (targetExists) moved(camName + ".Target", cam.center);
-                const glm::dvec3 d = cam.center - cam.eye;
+                const glm::dvec3 e = camNodeExists ? moved(camName, eye) : eye;
+                const glm::dvec3 t = targetExists ? moved(camName + ".Target", center) : center;
+                const glm::dvec3 d = t - e;
                 if (!(glm::length(d) > 1e-9) || !std::isfinite(d.x + d.y + d.z)) return rest;
-                // keep the rest roll: the up vector re-orthogonalised against the new direction
-                const glm::dvec3 dn = glm::normalize(d);
-                glm::dvec3 u = rest.up - dn * glm::dot(rest.up, dn);
-                cam.up = glm::length(u) > 1e-9 ? glm::normalize(u) : rest.up;
-                return cam;
+                return fileCamera(e, t, tracks, loop > 0.0 ? std::fmod(ctx.time, loop) : ctx.time, mid, radius);
             };
         }
     } else {
@@ -757,10 +793,8 @@ Status importImpl(const std::string& path, Scene& out) {
         c.center = mid;
         c.eye = mid + glm::normalize(glm::dvec3(0.55, 0.45, 1.0)) * dist;
         c.up = {0, 1, 0};
+        clipPlanes(c, mid, radius);
     }
-    const double distToMid = glm::length(mid - c.eye);
-    c.zFar = distToMid + radius * 1.5;
-    c.zNear = std::max(distToMid - radius * 1.5, c.zFar / 1000.0);
 
     // --- default lights (the file's own lights are not imported): a directional key light above
     // and to the left of the camera and a dim fill from the lower right, both in eye space (they
