@@ -37,22 +37,11 @@ std::vector<std::string> sampleFiles() {
     return out;
 }
 
-// Stated tolerance: exact colour and depth for every file except the three whose primitives are
-// POINTS. (Since point centres are snapped like llvmpipe's, these measure exact too, 0 px; the
-// budget stays until that holds on every driver.) Measured (osmesa and egl llvmpipe vs lavapipe, 128x128, t = 0 and 0.37 * duration): every
-// other file exact; MeshPrimitiveModes 6 colour / 6 depth px, Mesh_PrimitiveMode_00 and _07
-// 1 colour / 8 depth px. Their points lie on the default camera's axis and project exactly onto
-// pixel boundaries; GL and Vulkan resolve that tie differently (a backend difference, not the
-// importer's), so those files get a budget of 8 points' pixels, each either exact or missing.
-core::Tolerance toleranceFor(const std::string& file) {
-    core::Tolerance t;
-    for (const char* points : {"MeshPrimitiveModes.gltf", "Mesh_PrimitiveMode_00.gltf", "Mesh_PrimitiveMode_07.gltf"})
-        if (file.find(points) != std::string::npos) {
-            t.pixelBudget = 8;
-            t.depthBudget = 8;
-        }
-    return t;
-}
+// Stated tolerance: exact colour and depth for every file (measured: osmesa and egl llvmpipe vs
+// lavapipe, 128x128, t = 0 and 0.37 * duration, 66 renders per driver, all 0 px). The three files
+// whose primitives are POINTS on pixel boundaries (MeshPrimitiveModes, Mesh_PrimitiveMode_00/_07)
+// once needed a budget; they are exact since point centres are snapped as llvmpipe snaps them.
+core::Tolerance toleranceFor(const std::string&) { return core::Tolerance{}; }
 
 TEST(FileParity, EverySampleFileAgreesOnBothBackends) {
     LOCKSTEP_REQUIRE_TESTDATA();
