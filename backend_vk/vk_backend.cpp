@@ -26,6 +26,14 @@ namespace {
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D24_UNORM_S8_UINT;
+
+// glClearDepth takes a double, which Mesa clamps and packs into D24 as lrint(z * 0xffffff)
+// (util_pack_z); VkClearDepthStencilValue is a float, and float(0.3) packs one code higher. The
+// float nearest to GL's code / 0xffffff is within a quarter code of it, so it packs to the same code.
+float d24ClearDepth(double z) {
+    z = std::clamp(z, 0.0, 1.0);
+    return float(std::nearbyint(z * 16777215.0) / 16777215.0);
+}
 constexpr float kSamplerMaxLod = VK_LOD_CLAMP_NONE;  // GL's default GL_TEXTURE_MAX_LOD (1000)
 
 struct Buffer {
@@ -1096,7 +1104,7 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     log("vkBeginCommandBuffer(ONE_TIME_SUBMIT)");
     VkClearValue clears[2];
     clears[0].color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
-    clears[1].depthStencil = {float(frame.clearDepth), 0};
+    clears[1].depthStencil = {d24ClearDepth(frame.clearDepth), 0};
     VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
     rbi.renderPass = renderPass;
     rbi.framebuffer = framebuffer;
