@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "app/commands.h"
 #include "backend_gl/gl_backend.h"
@@ -10,6 +11,7 @@
 #include "core/image.h"
 #include "core/io/load.h"
 #include "core/scene.h"
+#include "core/trace.h"
 
 namespace lockstep::app {
 
@@ -24,7 +26,19 @@ struct RenderArgs {
     std::string glDriver = "osmesa";
     std::vector<std::string> controls;  // name=value
     bool validation = false;
+    bool trace = false;
 };
+
+// One API call per line, numbered like a listing.
+std::string listing(const core::Trace& t) {
+    std::string out;
+    for (std::size_t i = 0; i < t.calls.size(); i++) {
+        char num[32];
+        std::snprintf(num, sizeof num, "%5zu  ", i + 1);
+        out += num + t.calls[i] + "\n";
+    }
+    return out;
+}
 
 bool parseSize(const std::string& s, int& w, int& h) {
     int n = 0;
@@ -79,9 +93,11 @@ int run(const RenderArgs& a) {
 
     std::printf("scene  %s, t = %.3f s, %dx%d, %zu draws\n", scene.name.c_str(), a.time, w, h, frame.draws.size());
     core::Image gl, vk;
+    core::Trace glTrace, vkTrace;
     if (wantGl) {
         std::unique_ptr<backend_gl::GlBackend> b;
         core::Status s = backend_gl::createGlBackend(driver, b);
+        if (s && a.trace) b->setTrace(&glTrace);
         if (s) s = b->render(frame, gl);
         if (!s) return fail(kFailure, "GL backend: " + s.message());
         const auto dev = b->device();
@@ -94,6 +110,7 @@ int run(const RenderArgs& a) {
         backend_vk::VkOptions opt;
         opt.validation = a.validation;
         core::Status s = backend_vk::createVkBackend(opt, b);
+        if (s && a.trace) b->setTrace(&vkTrace);
         if (s) s = b->render(frame, vk);
         if (!s) return fail(kFailure, "Vulkan backend: " + s.message());
         const auto dev = b->device();
@@ -104,6 +121,13 @@ int run(const RenderArgs& a) {
         }
         if (!(s = core::writeColorPng(vk, dir + "vk.png")) || !(s = core::writeDepthPng(vk, dir + "vk-depth.png")))
             return fail(kFailure, s.message());
+    }
+    if (a.trace) {
+        for (const auto& [want, name, t] : {std::tuple{wantGl, "gl-calls.txt", &glTrace}, std::tuple{wantVk, "vk-calls.txt", &vkTrace}}) {
+            if (!want) continue;
+            if (core::Status s = core::writeFileWhole(dir + name, listing(*t)); !s) return fail(kFailure, s.message());
+            std::printf("trace  %s%s: %zu %s calls\n", dir.c_str(), name, t->calls.size(), t == &glTrace ? "OpenGL" : "Vulkan");
+        }
     }
     if (!(wantGl && wantVk)) {
         std::printf("wrote  %s%s.png\n", dir.c_str(), wantGl ? "gl" : "vk");
@@ -133,6 +157,7 @@ void addRender(CLI::App& app, int& result) {
     cmd->add_option("--gl-driver", args->glDriver, "osmesa (llvmpipe), softpipe, egl (llvmpipe) or zink")->capture_default_str();
     cmd->add_option("--control", args->controls, "set a control, NAME=VALUE (repeatable; `lockstep list` shows each model's)");
     cmd->add_flag("--validation", args->validation, "enable the Vulkan validation layers; any message fails");
+    cmd->add_flag("--trace", args->trace, "also write the API calls each backend made: gl-calls.txt and vk-calls.txt");
     cmd->callback([args, &result] { result = run(*args); });
 }
 

@@ -959,6 +959,17 @@ Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     gpi.subpass = 0;
     VK_TRY(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &gpi, nullptr, &out));
     pipelines.emplace(key, out);
+    if (trace) {
+        static const char* const topologies[] = {"POINT_LIST", "LINE_LIST", "LINE_STRIP", "TRIANGLE_LIST", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
+        static const char* const modes[] = {"FILL", "LINE", "POINT"};
+        std::ostringstream os;
+        os << "vkCreateGraphicsPipelines(ff.vert + ff.frag variant " << key.variant << ", " << topologies[int(key.topology)] << ", polygon mode "
+           << modes[int(key.polygonMode)] << ", cull " << (rs.cullMode == VK_CULL_MODE_NONE ? "NONE" : rs.cullMode == VK_CULL_MODE_FRONT_BIT ? "FRONT" : rs.cullMode == VK_CULL_MODE_BACK_BIT ? "BACK" : "FRONT_AND_BACK")
+           << ", front " << (rs.frontFace == VK_FRONT_FACE_COUNTER_CLOCKWISE ? "CCW" : "CW") << ", depth test " << (key.depthTest ? "on" : "off")
+           << ", depth write " << (key.depthMask ? "on" : "off") << ", blend " << (key.blend ? "on" : "off") << ", " << kSpecCount
+           << " specialisation constants: the fixed-function state GL keeps)";
+        log(os.str());
+    }
     return {};
 }
 

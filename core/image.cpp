@@ -209,6 +209,10 @@ std::vector<std::uint8_t> encodeErrorMaskPng(const Image& a, const Image& b, con
     return encodePng(a.width, a.height, 4, out.data());
 }
 
+Status writeFileWhole(const std::string& path, const std::string& bytes) {
+    return writeWhole(path, std::vector<unsigned char>(bytes.begin(), bytes.end()));
+}
+
 Status writeColorPng(const Image& im, const std::string& path) { return writeBytes(path, encodeColorPng(im)); }
 Status writeDepthPng(const Image& im, const std::string& path) { return writeBytes(path, encodeDepthPng(im)); }
 Status writeDiffPng(const Image& a, const Image& b, const std::string& path) { return writeBytes(path, encodeDiffPng(a, b)); }

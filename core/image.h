@@ -68,5 +68,7 @@ Status writeErrorMaskPng(const Image& a, const Image& b, const Tolerance& tol, c
 // GL | VK | amplified diff, side by side with 4 px gaps, for people.
 Status writeSideBySidePng(const Image& a, const Image& b, const std::string& path);
 Status readColorPng(const std::string& path, Image& out);
+// Any output file (text or binary), written whole or not at all (temporary file + rename).
+Status writeFileWhole(const std::string& path, const std::string& bytes);
 
 }  // namespace lockstep::core

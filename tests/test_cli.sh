@@ -28,5 +28,10 @@ for f in gl.png vk.png diff.png mask.png side-by-side.png gl-depth.png vk-depth.
   [ -s "$out/both/$f" ] || { echo "FAIL both: $f missing"; fails=$((fails+1)); }
 done
 ls "$out/both" | grep -q '\.tmp\.' && { echo "FAIL both: temporary files left"; fails=$((fails+1)); }
+check trace 0 "vk-calls.txt: [0-9]+ Vulkan calls" -- render --trace --size 64x64 --out "$out/trace"
+# The manual's calls on the GL side, the explicit ones on the Vulkan side, one per line.
+grep -q "gluPerspective(35, 1, " "$out/trace/gl-calls.txt" && grep -q "glRotated(" "$out/trace/gl-calls.txt" && grep -q "glPushMatrix()" "$out/trace/gl-calls.txt" &&
+  grep -q "vkCreateGraphicsPipelines(" "$out/trace/vk-calls.txt" && grep -q "vkCmdDrawIndexed(" "$out/trace/vk-calls.txt" &&
+  echo "ok   trace_files" && passes=$((passes+1)) || { echo "FAIL trace_files"; fails=$((fails+1)); }
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
