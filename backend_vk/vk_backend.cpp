@@ -43,9 +43,17 @@ struct Buffer {
     void* mapped = nullptr;
 };
 
+// A split quad / quad strip / polygon list with its own three corners per triangle, for the
+// GL_LINE and GL_POINT passes that must honour GL's edge flags (ff.frag FF_EDGE_FLAGS).
+struct EdgeFlagGeometry {
+    Buffer positions, normals, colors, texcoords, corners, internal, indices;
+    uint32_t count = 0;
+};
+
 struct MeshGpu {
     Buffer positions, normals, colors, texcoords;
     std::map<std::pair<bool, bool>, std::pair<Buffer, PrimitiveList>> lists;  // (flat, indexedPath)
+    std::map<std::pair<bool, bool>, EdgeFlagGeometry> edgeFlagged;         // same key, built on first use
 };
 
 // Specialisation constants of ff.vert / ff.frag (the fixed-function state key), by slot.
@@ -54,8 +62,8 @@ enum SpecSlot : int {
     kSpecLocalViewer, kSpecNormalize, kSpecRescale, kSpecShininessZero, kSpecVertexColor, kSpecTexMatrix, kSpecPointSize,
     kSpecPolygonPoints,
     kSpecVertexCount,  // slots above: ff.vert constant ids 0, 2, 3, ... 18, 21, 22, 23
-    kSpecCurrentColor = kSpecVertexCount, kSpecAlphaFunc, kSpecTexEnv,
-    kSpecCount         // ff.frag constant ids 30, 31, 32
+    kSpecCurrentColor = kSpecVertexCount, kSpecAlphaFunc, kSpecTexEnv, kSpecEdgePass,
+    kSpecCount         // ff.frag constant ids 30, 31, 32, 33
 };
 using SpecData = std::array<int32_t, kSpecCount>;
 
@@ -293,6 +301,8 @@ struct VkBackend::Impl {
             for (auto& [id, m] : meshes) {
                 destroyBuffer(m.positions); destroyBuffer(m.normals); destroyBuffer(m.colors); destroyBuffer(m.texcoords);
                 for (auto& [k, l] : m.lists) destroyBuffer(l.first);
+                for (auto& [k, e] : m.edgeFlagged)
+                    for (Buffer* b : {&e.positions, &e.normals, &e.colors, &e.texcoords, &e.corners, &e.internal, &e.indices}) destroyBuffer(*b);
             }
             meshes.clear();
             destroyBuffer(uniforms);
@@ -345,6 +355,7 @@ struct VkBackend::Impl {
     Status init(const VkOptions& opt);
     Status ensureTarget(int w, int h);
     Status ensureMesh(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu*& gpu, const std::pair<Buffer, PrimitiveList>*& list);
+    Status ensureEdgeFlagged(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu& gpu, const PrimitiveList& list, const EdgeFlagGeometry*& out);
     Status pipeline(const PipelineKey& key, VkPipeline& out);
     Status uploadTexture(int w, int h, const std::uint8_t* rgba, TextureGpu& out);
     Status textureSet(const core::Draw* d, VkDescriptorSet& out);
@@ -708,6 +719,41 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool index
     return {};
 }
 
+// Every triangle of `list` with three corners of its own (the mesh's attributes copied), a one-hot
+// corner coordinate and the triangle's internal-edge mask on each corner, drawn 0, 1, 2, ...
+Status VkBackend::Impl::ensureEdgeFlagged(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu& gpu, const PrimitiveList& list,
+                                          const EdgeFlagGeometry*& out) {
+    const auto key = std::make_pair(flat, indexedPath);
+    if (auto it = gpu.edgeFlagged.find(key); it != gpu.edgeFlagged.end()) { out = &it->second; return {}; }
+    const std::size_t corners = list.indices.size();
+    std::vector<glm::vec4> positions(corners), colors(corners, glm::vec4(1.0f));
+    std::vector<glm::vec3> normals(corners, glm::vec3(0, 0, 1)), corner(corners);
+    std::vector<glm::vec2> texcoords(corners, glm::vec2(0.0f));
+    std::vector<uint32_t> internal(corners), indices(corners);
+    for (std::size_t c = 0; c < corners; ++c) {
+        const uint32_t v = list.indices[c];
+        positions[c] = mesh.positions[v];
+        if (!mesh.normals.empty()) normals[c] = mesh.normals[v];
+        if (!mesh.colors.empty()) colors[c] = mesh.colors[v];
+        if (!mesh.texcoords.empty()) texcoords[c] = mesh.texcoords[v];
+        corner[c] = glm::vec3(0.0f);
+        corner[c][int(c % 3)] = 1.0f;
+        internal[c] = list.internalEdges[c / 3];
+        indices[c] = uint32_t(c);
+    }
+    EdgeFlagGeometry g;
+    LOCKSTEP_TRY(uploadArray(positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, g.positions, "positions (edge flags)"));
+    LOCKSTEP_TRY(uploadArray(normals, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, g.normals, "normals (edge flags)"));
+    LOCKSTEP_TRY(uploadArray(colors, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, g.colors, "colours (edge flags)"));
+    LOCKSTEP_TRY(uploadArray(texcoords, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, g.texcoords, "texcoords (edge flags)"));
+    LOCKSTEP_TRY(uploadArray(corner, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, g.corners, "corners (edge flags)"));
+    LOCKSTEP_TRY(uploadArray(internal, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, g.internal, "internal edges (edge flags)"));
+    LOCKSTEP_TRY(uploadArray(indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, g.indices, "indices (edge flags)"));
+    g.count = uint32_t(corners);
+    out = &gpu.edgeFlagged.emplace(key, std::move(g)).first->second;
+    return {};
+}
+
 // ---------------------------------------------------------------------------------------------
 // A w x h R8G8B8A8_UNORM image (GL_RGBA8), one level, filled through a staging buffer and left in
 // SHADER_READ_ONLY_OPTIMAL. Submits on uploadCmd and waits: textures are uploaded once per id.
@@ -868,7 +914,7 @@ Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     // --- 9. graphics pipeline for one render-state key (created lazily, cached): fixed state plus
     //        the shaders' specialisation constants (Mesa's fixed-function program key) ---
     static const uint32_t vertexIds[kSpecVertexCount] = {0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 21, 22, 23};
-    static const uint32_t fragmentIds[kSpecCount - kSpecVertexCount] = {30, 31, 32};
+    static const uint32_t fragmentIds[kSpecCount - kSpecVertexCount] = {30, 31, 32, 33};
     VkSpecializationMapEntry vEntries[kSpecVertexCount], fEntries[kSpecCount - kSpecVertexCount];
     for (int i = 0; i < kSpecVertexCount; ++i) vEntries[i] = {vertexIds[i], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
     for (int i = kSpecVertexCount; i < kSpecCount; ++i)
@@ -886,18 +932,23 @@ Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     stages[1].pName = "main";
     stages[1].pSpecializationInfo = &fSpec;
 
-    VkVertexInputBindingDescription bindings[4] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+    VkVertexInputBindingDescription bindings[6] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
                                                    {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
                                                    {2, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
-                                                   {3, sizeof(glm::vec2), VK_VERTEX_INPUT_RATE_VERTEX}};
-    VkVertexInputAttributeDescription attrs[4] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+                                                   {3, sizeof(glm::vec2), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {4, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {5, sizeof(uint32_t), VK_VERTEX_INPUT_RATE_VERTEX}};
+    VkVertexInputAttributeDescription attrs[6] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
                                                   {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
                                                   {2, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-                                                  {3, 3, VK_FORMAT_R32G32_SFLOAT, 0}};
+                                                  {3, 3, VK_FORMAT_R32G32_SFLOAT, 0},
+                                                  {4, 4, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                                  {5, 5, VK_FORMAT_R32_UINT, 0}};
+    const uint32_t inputs = (key.variant & shaders::kFFVariantEdgeFlags) ? 6 : 4;  // corner + internal mask
     VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vin.vertexBindingDescriptionCount = 4;
+    vin.vertexBindingDescriptionCount = inputs;
     vin.pVertexBindingDescriptions = bindings;
-    vin.vertexAttributeDescriptionCount = 4;
+    vin.vertexAttributeDescriptionCount = inputs;
     vin.pVertexAttributeDescriptions = attrs;
     VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     ia.topology = vkTopology(key.topology);
@@ -1052,6 +1103,7 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         VkPipeline pipeline;
         const MeshGpu* mesh;
         const std::pair<Buffer, PrimitiveList>* list;
+        const EdgeFlagGeometry* edges;  // non-null: a GL_LINE / GL_POINT pass over split polygons
         uint32_t offset;
         VkDescriptorSet textureSet;
         float biasUnits, biasFactor;
@@ -1096,14 +1148,20 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
             const bool bias = polygons && ((pass.mode == core::PolygonMode::Fill && st.polygonOffsetFill) ||
                                            (pass.mode == core::PolygonMode::Line && st.polygonOffsetLine) ||
                                            (pass.mode == core::PolygonMode::Point && st.polygonOffsetPoint));
+            // GL's edge flags: the diagonals of split quads and polygons are not drawn in GL_LINE and
+            // GL_POINT modes (see ff.frag).
+            const EdgeFlagGeometry* edges = nullptr;
+            if (polygons && pass.mode != core::PolygonMode::Fill && !list->second.internalEdges.empty())
+                LOCKSTEP_TRY(ensureEdgeFlagged(*d.mesh, flat, indexedPath, *gpu, list->second, edges));
             PipelineKey key{topo, pass.cull, st.frontFace, st.depthTest, st.depthMask, st.depthFunc, st.blend, st.blendSrc, st.blendDst,
-                            pass.mode, lineRaster ? st.lineWidth : 1.0f, bias, variantFor(u, d),
+                            pass.mode, lineRaster ? st.lineWidth : 1.0f, bias, variantFor(u, d) | (edges ? shaders::kFFVariantEdgeFlags : 0u),
                             specFor(u, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? core::ffLegacyPointSize(st.pointSize) : 0, polygons)};
+            if (edges) key.spec[kSpecEdgePass] = pass.mode == core::PolygonMode::Line ? 1 : 2;
             if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
             if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
             VkPipeline p = VK_NULL_HANDLE;
             LOCKSTEP_TRY(pipeline(key, p));
-            recs.push_back({i, p, gpu, list, offset, texSet, bias ? st.polygonOffsetUnits : 0.0f, bias ? st.polygonOffsetFactor : 0.0f, pass.name});
+            recs.push_back({i, p, gpu, list, edges, offset, texSet, bias ? st.polygonOffsetUnits : 0.0f, bias ? st.polygonOffsetFactor : 0.0f, pass.name});
         }
     }
 
@@ -1160,13 +1218,21 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         const VkDescriptorSet sets[2] = {descriptorSet, r.textureSet};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 2, sets, 1, &r.offset);
         log("vkCmdBindDescriptorSets(GRAPHICS, sets 0-1, dynamic offset " + std::to_string(r.offset) + ")");
-        VkBuffer vbs[4] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer, r.mesh->texcoords.buffer};
-        VkDeviceSize offs[4] = {0, 0, 0, 0};
-        vkCmdBindVertexBuffers(cmd, 0, 4, vbs, offs);
-        log("vkCmdBindVertexBuffers(0, 4: positions, normals, colours, texcoords of '" + d.mesh->name + "')");
-        vkCmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
+        const VkDeviceSize offs[6] = {0, 0, 0, 0, 0, 0};
+        if (r.edges) {
+            const VkBuffer vbs[6] = {r.edges->positions.buffer, r.edges->normals.buffer, r.edges->colors.buffer, r.edges->texcoords.buffer,
+                                     r.edges->corners.buffer, r.edges->internal.buffer};
+            vkCmdBindVertexBuffers(cmd, 0, 6, vbs, offs);
+            log("vkCmdBindVertexBuffers(0, 6: positions, normals, colours, texcoords, corners, internal edges of '" + d.mesh->name + "', 3 corners per triangle)");
+            vkCmdBindIndexBuffer(cmd, r.edges->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        } else {
+            const VkBuffer vbs[4] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer, r.mesh->texcoords.buffer};
+            vkCmdBindVertexBuffers(cmd, 0, 4, vbs, offs);
+            log("vkCmdBindVertexBuffers(0, 4: positions, normals, colours, texcoords of '" + d.mesh->name + "')");
+            vkCmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
+        }
         log("vkCmdBindIndexBuffer(UINT32)");
-        const uint32_t count = uint32_t(r.list->second.indices.size());
+        const uint32_t count = r.edges ? r.edges->count : uint32_t(r.list->second.indices.size());
         vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
         log("vkCmdDrawIndexed(" + std::to_string(count) + ", 1, 0, 0, 0)");
     }

@@ -15,10 +15,26 @@ PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedP
 
     PrimitiveList out;
     auto& o = out.indices;
-    auto tri = [&](std::size_t a, std::size_t b, std::size_t c) { o.push_back(s[a]); o.push_back(s[b]); o.push_back(s[c]); };
+    // The GL polygon being split: a quad's four sequence positions in edge order, or all n
+    // positions of a GL_POLYGON (polygonN > 0); neither: nothing is being split.
+    std::vector<std::size_t> cycle;
+    std::size_t polygonN = 0;
+    auto boundary = [&](std::size_t a, std::size_t b) {
+        if (polygonN > 0) return a + 1 == b || b + 1 == a || (a == 0 && b == polygonN - 1) || (b == 0 && a == polygonN - 1);
+        const std::size_t m = cycle.size();
+        for (std::size_t k = 0; k < m; ++k)
+            if ((cycle[k] == a && cycle[(k + 1) % m] == b) || (cycle[k] == b && cycle[(k + 1) % m] == a)) return true;
+        return false;
+    };
+    auto tri = [&](std::size_t a, std::size_t b, std::size_t c) {
+        o.push_back(s[a]); o.push_back(s[b]); o.push_back(s[c]);
+        if (!cycle.empty() || polygonN > 0)
+            out.internalEdges.push_back(std::uint8_t((boundary(b, c) ? 0 : 1) | (boundary(c, a) ? 0 : 2) | (boundary(a, b) ? 0 : 4)));
+    };
     // One GL quad (v0 v1 v2 v3 in GL's order); `last` is GL's provoking vertex, which is v3 for
     // GL_QUADS and the quad strip's 2i+3 (passed as v2 there).
     auto quad = [&](std::size_t v0, std::size_t v1, std::size_t v2, std::size_t v3, bool stripQuad) {
+        cycle = {v0, v1, v2, v3};
         if (!flat && !indexedPath && stripQuad) {  // draw module order: (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3)
             tri(v3, v0, v2); tri(v0, v1, v2);
         } else if (!flat && !indexedPath) {
@@ -54,6 +70,7 @@ PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedP
         break;
     case Prim::Polygon:
         out.topology = Topology::TriangleList;
+        polygonN = n;
         for (std::size_t i = 0; i + 2 < n; ++i) tri(i + 1, i + 2, 0);
         break;
     }

@@ -23,6 +23,11 @@ enum class Topology { PointList, LineList, LineStrip, TriangleList, TriangleStri
 struct PrimitiveList {
     Topology topology = Topology::TriangleList;
     std::vector<std::uint32_t> indices;  // into the mesh's vertex arrays (positions[i] ...)
+    // GL's edge flags for the triangles that quads, quad strips and polygons were split into: per
+    // triangle, bit k set = the edge opposite corner k is internal (a split diagonal, not an edge of
+    // the GL polygon), so glPolygonMode GL_LINE / GL_POINT must not draw it. Empty when every edge
+    // is a boundary edge (every other mode).
+    std::vector<std::uint8_t> internalEdges;
 };
 
 // `indexedPath`: GL submits with indices (glDrawElements / glArrayElement / indexed buffer objects).

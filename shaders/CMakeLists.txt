@@ -1,15 +1,17 @@
 # shaders: GLSL for backend_vk, compiled to SPIR-V headers at build time (never commit .spv).
-# ff.vert and ff.frag are each compiled in 8 interface variants (see ff.frag): bit 0 FF_FLAT,
-# bit 1 FF_TWO_SIDE, bit 2 FF_TEXTURED; the variant number is part of the generated name.
+# ff.vert and ff.frag are each compiled in 16 interface variants (see ff.frag): bit 0 FF_FLAT,
+# bit 1 FF_TWO_SIDE, bit 2 FF_TEXTURED, bit 3 FF_EDGE_FLAGS; the variant number is part of the
+# generated name.
 set(LOCKSTEP_SHADERS ff.vert ff.frag)
 set(generated)
 foreach(src ${LOCKSTEP_SHADERS})
   string(REPLACE "." "_" base ${src})            # ff.vert -> ff_vert
-  foreach(variant RANGE 7)
+  foreach(variant RANGE 15)
     set(defines)
     math(EXPR flat "${variant} & 1")
     math(EXPR twoSide "${variant} & 2")
     math(EXPR textured "${variant} & 4")
+    math(EXPR edgeFlags "${variant} & 8")
     if(flat)
       list(APPEND defines -DFF_FLAT=1)
     endif()
@@ -18,6 +20,9 @@ foreach(src ${LOCKSTEP_SHADERS})
     endif()
     if(textured)
       list(APPEND defines -DFF_TEXTURED=1)
+    endif()
+    if(edgeFlags)
+      list(APPEND defines -DFF_EDGE_FLAGS=1)
     endif()
     set(name ${base}_${variant})                 # ff_vert_5
     set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}.h)

@@ -6,11 +6,11 @@
 #extension GL_GOOGLE_include_directive : require
 #include "ff_common.glsl"
 
-// The interface is chosen at build time (shaders/CMakeLists.txt compiles 8 variants of each
+// The interface is chosen at build time (shaders/CMakeLists.txt compiles 16 variants of each
 // stage): lavapipe sets up plane equations for every declared fragment input, used or not, and
 // keeps every vertex output, so a specialisation constant that only makes an input dead still
 // costs per triangle and per vertex. FF_FLAT: flat colours; FF_TWO_SIDE: a back colour too;
-// FF_TEXTURED: the texture coordinate.
+// FF_TEXTURED: the texture coordinate; FF_EDGE_FLAGS: GL's edge flags for split quads and polygons.
 #ifdef FF_FLAT
 #define FF_INTERP flat
 #else
@@ -23,6 +23,19 @@ layout(location = 1) FF_INTERP in vec4 vBack;
 #ifdef FF_TEXTURED
 layout(location = 2) in vec4 vTexcoord;
 layout(set = 1, binding = 0) uniform sampler2D tex0;
+#endif
+#ifdef FF_EDGE_FLAGS
+// Vulkan has no edge flags. GL draws a quad or polygon in GL_LINE mode as its boundary edges and in
+// GL_POINT mode as its vertices, each once; lavapipe draws every edge and every corner of the
+// triangles it was split into (the same unfilled stage of Mesa's draw module llvmpipe uses, with
+// every edge flag set). So each triangle gets its own corners, numbered by a one-hot vCorner, and
+// a flat mask of its internal edges (bit k: the edge opposite corner k is a split diagonal). Every
+// fragment of the line along that edge interpolates vCorner[k] to exactly 0, with zero
+// derivatives; a point sits on one corner exactly. kEdgePass: 1 in the GL_LINE pass, 2 in the
+// GL_POINT pass.
+layout(location = 3) in vec3 vCorner;
+layout(location = 4) flat in uint vInternal;
+layout(constant_id = 33) const int kEdgePass = 0;
 #endif
 layout(location = 0) out vec4 outColor;
 
@@ -44,6 +57,21 @@ bool alphaPasses(int a, int ref, int func) {  // core::CompareFunc order
 }
 
 void main() {
+#ifdef FF_EDGE_FLAGS
+    // Derivatives first, in uniform control flow. Along the line of an internal edge (opposite
+    // corner k) vCorner[k] is 0 at every fragment and so are its derivatives, endpoints included;
+    // a boundary line through the same corner has vCorner[k] == 0 only at that endpoint, and there
+    // it still changes along the line.
+    const vec3 ddx = dFdx(vCorner), ddy = dFdy(vCorner);
+    for (int k = 0; k < 3; ++k) {
+        const int k2 = (k + 2) % 3;
+        // GL_LINE: drop the fragments of an internal edge.
+        if (kEdgePass == 1 && (vInternal & (1u << k)) != 0u && vCorner[k] == 0.0 && ddx[k] == 0.0 && ddy[k] == 0.0) discard;
+        // GL_POINT: GL draws corner k only if its edge to the next corner (opposite corner k2) is
+        // a boundary edge, so each polygon vertex once.
+        if (kEdgePass == 2 && vCorner[k] == 1.0 && (vInternal & (1u << k2)) != 0u) discard;
+    }
+#endif
 #ifdef FF_TWO_SIDE
     vec4 c = gl_FrontFacing ? vFront : vBack;
 #else

@@ -23,7 +23,7 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inColor;
 layout(location = 3) in vec2 inTexcoord;
 
-// The outputs match ff.frag's variant (FF_FLAT, FF_TWO_SIDE, FF_TEXTURED; see there why they are
+// The outputs match ff.frag's variant (FF_FLAT, FF_TWO_SIDE, FF_TEXTURED, FF_EDGE_FLAGS; see there why they are
 // build-time variants and not specialisation constants).
 #ifdef FF_FLAT
 #define FF_INTERP flat
@@ -36,6 +36,14 @@ layout(location = 1) FF_INTERP out vec4 vBack;
 #endif
 #ifdef FF_TEXTURED
 layout(location = 2) out vec4 vTexcoord;
+#endif
+#ifdef FF_EDGE_FLAGS
+// glPolygonMode GL_LINE / GL_POINT on split quads and polygons (see ff.frag): each triangle has its
+// own three corners, numbered by a one-hot coordinate, and carries its internal-edge mask.
+layout(location = 4) in vec3 inCorner;
+layout(location = 5) in uint inInternal;
+layout(location = 3) out vec3 vCorner;
+layout(location = 4) flat out uint vInternal;
 #endif
 
 // 0: Mesa's transposed form (MUL + 3 MAD by columns, used when the driver does not ask for DP4);
@@ -233,6 +241,10 @@ void main() {
         gl_Position = pos;
         gl_PointSize = 1.0;
     }
+#ifdef FF_EDGE_FLAGS
+    vCorner = inCorner;
+    vInternal = inInternal;
+#endif
 #ifdef FF_TEXTURED
     precise vec4 tc = vec4(inTexcoord, 0.0, 1.0);        // glTexCoord2f: (s, t, 0, 1)
     if (kTexMatrix) tc = transformPoint(u.texMatrix, tc);  // MUL + 3 MAD by columns, like the position

@@ -16,8 +16,9 @@ enum FFVariant : unsigned {
     kFFVariantFlat = 1u,      // FF_FLAT: the colours are flat varyings
     kFFVariantTwoSide = 2u,   // FF_TWO_SIDE: a back colour, picked by gl_FrontFacing
     kFFVariantTextured = 4u,  // FF_TEXTURED: texture coordinate + sampler (set 1)
+    kFFVariantEdgeFlags = 8u, // FF_EDGE_FLAGS: corner coordinate + internal-edge mask (GL_LINE/GL_POINT on split polygons)
 };
-constexpr unsigned kFFVariantCount = 8;
+constexpr unsigned kFFVariantCount = 16;
 
 SpirvBlob ffVertSpirv(unsigned variant);  // ff.vert: Mesa's fixed-function vertex program (ffvertex_prog.c)
 SpirvBlob ffFragSpirv(unsigned variant);  // ff.frag: colour select, texture environment, 8-bit alpha test
