@@ -229,13 +229,21 @@ vec4 nudgedPoint(vec4 clip) {
     return vec4(back, clip.zw);
 }
 
+// GL clips a point by its vertex (Mesa's draw module: w - x < 0, w + x < 0, ... for x, y, z): a
+// point whose centre is outside the clip volume is gone, however wide. Vulkan clips wide points
+// against the window instead, so lavapipe draws the part of the square that reaches into it.
+bool outsideClipVolume(vec4 c) {
+    return c.w - c.x < 0.0 || c.w + c.x < 0.0 || c.w - c.y < 0.0 || c.w + c.y < 0.0 || c.w - c.z < 0.0 || c.w + c.z < 0.0;
+}
+
 void main() {
     precise vec4 pos = transformPoint(u.mvp, inPosition);  // precise inside
     if (kPointSize > 0 && kPolygonPoints) {
         gl_Position = nudgedPoint(pos);
         gl_PointSize = float(kPointSize);
     } else if (kPointSize > 0) {
-        gl_Position = legacyPoint(pos);
+        // A clipped GL point goes beyond the far plane, where lavapipe discards it too.
+        gl_Position = outsideClipVolume(pos) ? vec4(0.0, 0.0, 2.0, 1.0) : legacyPoint(pos);
         gl_PointSize = float(kPointSize);
     } else {
         gl_Position = pos;
