@@ -2,6 +2,7 @@
 #include "core/scene.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lockstep::core {
 
@@ -73,7 +74,10 @@ Frame evaluate(const Scene& scene, double time, const ControlValues& values, int
     f.height = height;
     f.clearColor = scene.clearColor;
     const Camera cam = scene.cameraDriver ? scene.cameraDriver(scene, ctx) : scene.camera;
-    f.projection = {Op::perspective(cam.fovy, double(width) / double(height), cam.zNear, cam.zFar)};
+    const double aspect = double(width) / double(height);
+    constexpr double kPi = 3.14159265358979323846;
+    const double fovy = cam.horizontalFov && aspect != 1.0 ? 2.0 * std::atan(std::tan(cam.fovy * kPi / 360.0) / aspect) * 180.0 / kPi : cam.fovy;
+    f.projection = {Op::perspective(fovy, aspect, cam.zNear, cam.zFar)};
     f.view = {Op::lookAt(cam.eye, cam.center, cam.up)};
     f.lightModel = scene.lightModel;
     for (std::size_t i = 0; i < scene.lights.size() && i < f.lights.size(); i++) {

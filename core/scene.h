@@ -56,6 +56,9 @@ struct Node {
 
 struct Camera {  // gluPerspective(fovy, width/height, near, far) + gluLookAt(eye, center, up)
     double fovy = 35.0, zNear = 0.5, zFar = 50.0;
+    // The file gave a horizontal field of view (3D Studio's): `fovy` holds it, and evaluate()
+    // passes gluPerspective 2 atan(tan(fovy / 2) / aspect), the vertical angle for the target.
+    bool horizontalFov = false;
     glm::dvec3 eye{0, 0, 5}, center{0, 0, 0}, up{0, 1, 0};
 };
 

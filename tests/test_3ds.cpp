@@ -344,8 +344,11 @@ TEST(Import3ds, CameraRollAnimSeesTheBoxAndRolls) {
     EXPECT_NEAR(std::atan2(glm::dot(glm::cross(u0, u3), d0), glm::dot(u0, u3)) * 180.0 / 3.14159265358979323846, (-77.305 + 0.0532) * 0.75, 0.01);
     // The loop: at t = duration the roll is back at frame 0's.
     EXPECT_NEAR(glm::length(viewUp(s, s.duration) - u0), 0.0, 1e-9);
-    // FOV track (one key, 45 deg) -> gluPerspective's fovy.
+    // FOV track (one key, 45 deg), horizontal as in 3D Studio: gluPerspective's fovy is 45 at a
+    // square target and 2 atan(tan(22.5 deg) / 2) = 23.4018 deg at 2:1.
     EXPECT_DOUBLE_EQ(lockstep::core::evaluate(s, 1.0, {}, 64, 64).projection.at(0).v[0], 45.0);
+    EXPECT_NEAR(lockstep::core::evaluate(s, 1.0, {}, 128, 64).projection.at(0).v[0], 23.4018, 1e-4);
+    EXPECT_NEAR(lockstep::core::evaluate(s, 1.0, {}, 128, 64).projection.at(0).v[1], 2.0, 1e-12);
 }
 
 TEST(Import3ds, TargetCameraAnimKeepsTheBoxInView) {

@@ -601,6 +601,7 @@ Camera fileCamera(glm::dvec3 eye, glm::dvec3 center, const CameraTracks& tracks,
     c.eye = eye;
     c.center = center;
     c.fovy = sampleKeys(tracks.fov, time);
+    c.horizontalFov = true;  // 3D Studio's FOV is across the image
     const glm::dvec3 d = glm::normalize(center - eye);
     glm::dvec3 u0 = std::fabs(d.x) > 0 || std::fabs(d.z) > 0 ? glm::dvec3(0, 1, 0) : glm::dvec3(-1, 0, 0);
     u0 = glm::normalize(u0 - d * glm::dot(u0, d));
