@@ -11,50 +11,17 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/geometry.h"
+#include "core/models/parts.h"
 
 namespace lockstep::core {
 
 namespace {
 
 using namespace geometry;
+using namespace models::parts;  // mat, part, T, R, moved, rod
 
-Material material(glm::vec3 diffuse, glm::vec3 specular, float shininess, float ambientScale = 0.6f) {
-    Material m;
-    m.ambient = glm::vec4(diffuse * ambientScale, 1.0f);
-    m.diffuse = glm::vec4(diffuse, 1.0f);
-    m.specular = glm::vec4(specular, 1.0f);
-    m.shininess = shininess;
-    return m;
-}
-
-Node part(std::string name, Mesh mesh, Material mat, Ops ops = {}) {
-    Node n;
-    n.name = std::move(name);
-    n.mesh = finish(std::move(mesh));
-    n.front = mat;
-    n.ops = std::move(ops);
-    n.state.normalize = true;  // the manual: required when a model is scaled
-    return n;
-}
-
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)); }
-glm::mat4 R(float deg, float x, float y, float z) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), glm::vec3(x, y, z)); }
-Mesh moved(Mesh m, const glm::mat4& xf) { transform(m, xf); return m; }
-
-// A round wire from a to b.
-Mesh wire(glm::vec3 a, glm::vec3 b, float r, int segments = 6) {
-    const glm::vec3 d = b - a;
-    const float len = glm::length(d);
-    Mesh m = cylinder(r, len, segments, false, true);
-    const glm::vec3 y(0, 1, 0), dir = d / len;
-    const glm::vec3 axis = glm::cross(y, dir);
-    const float s = glm::length(axis), c = glm::dot(y, dir);
-    glm::mat4 rot(1.0f);
-    if (s > 1e-6f) rot = glm::rotate(glm::mat4(1.0f), std::atan2(s, c), axis / s);
-    else if (c < 0) rot = R(180, 1, 0, 0);
-    transform(m, T(a.x, a.y, a.z) * rot);
-    return m;
-}
+// A round wire from a to b (an uncapped rod).
+Mesh wire(glm::vec3 a, glm::vec3 b, float r, int segments = 6) { return rod(a, b, r, segments, false); }
 // A ring of wire in the xy plane (facing +z) at depth z.
 Mesh ringXY(float radius, float tube, float z, int segments = 48) {
     return moved(torus(radius, tube, segments, 5, true), T(0, 0, z) * R(90, 1, 0, 0));
@@ -146,12 +113,12 @@ Scene deskFan() {
     };
     s.duration = 8.0;
 
-    const Material plastic = material({0.16f, 0.17f, 0.2f}, {0.5f, 0.5f, 0.5f}, 40.0f);
-    const Material chrome = material({0.62f, 0.64f, 0.68f}, {0.95f, 0.95f, 0.95f}, 90.0f, 0.4f);
-    const Material housing = material({0.12f, 0.36f, 0.7f}, {0.7f, 0.7f, 0.7f}, 60.0f);
-    const Material hubMat = material({0.78f, 0.16f, 0.12f}, {0.6f, 0.6f, 0.6f}, 30.0f);
-    const Material bladeMat = material({0.92f, 0.9f, 0.84f}, {0.3f, 0.3f, 0.3f}, 12.0f);
-    const Material guardMat = material({0.5f, 0.5f, 0.52f}, {0.9f, 0.9f, 0.9f}, 70.0f, 0.5f);
+    const Material plastic = mat({0.16f, 0.17f, 0.2f}, {0.5f, 0.5f, 0.5f}, 40.0f);
+    const Material chrome = mat({0.62f, 0.64f, 0.68f}, {0.95f, 0.95f, 0.95f}, 90.0f, 0.4f);
+    const Material housing = mat({0.12f, 0.36f, 0.7f}, {0.7f, 0.7f, 0.7f}, 60.0f);
+    const Material hubMat = mat({0.78f, 0.16f, 0.12f}, {0.6f, 0.6f, 0.6f}, 30.0f);
+    const Material bladeMat = mat({0.92f, 0.9f, 0.84f}, {0.3f, 0.3f, 0.3f}, 12.0f);
+    const Material guardMat = mat({0.5f, 0.5f, 0.52f}, {0.9f, 0.9f, 0.9f}, 70.0f, 0.5f);
 
     s.root.name = "fan";
     // Weighted base: a turned dome with a bevelled foot.

@@ -1,5 +1,5 @@
-// core/models/kit.h — building blocks shared by models 17–25: materials (plastic, metal, glass,
-// glow), parts, boxes, rods, tyres and wheels, ground grids, keyframe easing and a three-light rig.
+// core/models/kit.h — building blocks shared by models 17–25 on top of common.h: glass, boxes,
+// rods, tyres and wheels, ground grids, keyframe easing and a three-light rig.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -11,28 +11,14 @@
 
 #include "core/animation.h"
 #include "core/geometry.h"
+#include "core/models/common.h"
 #include "core/scene.h"
 
 namespace lockstep::core::models::kit {
 
 using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi, common::mat, common::glow, common::group, common::part, common::transparent, common::T, common::moved;
 
-
-
-inline Material mat(glm::vec3 diffuse, glm::vec3 specular, float shininess, float ambientScale = 0.6f) {
-    Material m;
-    m.ambient = glm::vec4(diffuse * ambientScale, 1.0f);
-    m.diffuse = glm::vec4(diffuse, 1.0f);
-    m.specular = glm::vec4(specular, 1.0f);
-    m.shininess = shininess;
-    return m;
-}
-inline Material glow(glm::vec3 diffuse, glm::vec3 emission) {
-    Material m = mat(diffuse, {0.3f, 0.3f, 0.3f}, 20.0f, 0.3f);
-    m.emission = glm::vec4(emission, 1.0f);
-    return m;
-}
 inline Material glassMat(glm::vec3 tint, float alpha) {
     Material m = mat(tint, {0.9f, 0.9f, 0.9f}, 96.0f, 0.5f);
     m.ambient.a = alpha;
@@ -40,37 +26,10 @@ inline Material glassMat(glm::vec3 tint, float alpha) {
     return m;
 }
 
-inline Node part(std::string name, Mesh mesh, const Material& m, Ops ops = {}, Submission sub = Submission::BufferObject) {
-    Node n;
-    n.name = std::move(name);
-    n.mesh = finish(std::move(mesh));
-    n.front = m;
-    n.ops = std::move(ops);
-    n.submission = sub;
-    n.state.normalize = true;
-    return n;
-}
-inline Node group(std::string name, Ops ops = {}) {
-    Node n;
-    n.name = std::move(name);
-    n.ops = std::move(ops);
-    return n;
-}
-inline Node& transparent(Node& n) {
-    n.state.blend = true;
-    n.state.depthMask = false;
-    return n;
-}
-
-inline glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)); }
 inline glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 inline glm::mat4 S(float x, float y, float z) { return glm::scale(glm::mat4(1.0f), glm::vec3(x, y, z)); }
 inline const glm::vec3 kX{1, 0, 0}, kY{0, 1, 0}, kZ{0, 0, 1};
 
-inline Mesh moved(Mesh m, const glm::mat4& xf) {
-    transform(m, xf);
-    return m;
-}
 inline Mesh joined(std::initializer_list<Mesh> parts) {
     Mesh out;
     for (const Mesh& p : parts) append(out, p);

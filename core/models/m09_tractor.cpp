@@ -79,17 +79,8 @@ Scene tractor() {
     s.camera.eye = {-6.5, 9.5, 10.0};
     s.camera.center = {0.0, 0.2, 0.0};
 
-    Light key = gl0();
-    key.position = {-0.5f, 1.0f, 0.7f, 0.0f};
-    key.ambient = {0.12f, 0.12f, 0.12f, 1.0f};
-    key.diffuse = {0.8f, 0.78f, 0.72f, 1.0f};
-    key.specular = {0.7f, 0.7f, 0.7f, 1.0f};
-    Light fill;
-    fill.enabled = true;
-    fill.position = {8.0f, 5.0f, 4.0f, 1.0f};
-    fill.diffuse = {0.3f, 0.3f, 0.36f, 1.0f};
-    fill.specular = {0.2f, 0.2f, 0.2f, 1.0f};
-    s.lights = {key, fill};
+    s.lights = keyAndFill({-0.5f, 1.0f, 0.7f}, {0.8f, 0.78f, 0.72f}, {0.7f, 0.7f, 0.7f},  // key: direction, diffuse, specular
+                          {8.0f, 5.0f, 4.0f}, {0.3f, 0.3f, 0.36f}, {0.2f, 0.2f, 0.2f});  // fill: position, diffuse, specular
 
     const double r0 = 3.2, v0 = 1.5;
     s.controls = {

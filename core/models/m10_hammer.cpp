@@ -79,17 +79,8 @@ Scene hammer() {
     s.camera.eye = {0.1, 0.58, 1.2};
     s.camera.center = {-0.13, 0.25, 0.0};
 
-    Light key = gl0();
-    key.position = {-0.6f, 1.0f, 0.8f, 0.0f};
-    key.ambient = {0.12f, 0.12f, 0.12f, 1.0f};
-    key.diffuse = {0.8f, 0.78f, 0.74f, 1.0f};
-    key.specular = {0.8f, 0.8f, 0.8f, 1.0f};
-    Light fill;
-    fill.enabled = true;
-    fill.position = {0.8f, 0.6f, 0.6f, 1.0f};
-    fill.diffuse = {0.3f, 0.3f, 0.34f, 1.0f};
-    fill.specular = {0.3f, 0.3f, 0.3f, 1.0f};
-    s.lights = {key, fill};
+    s.lights = keyAndFill({-0.6f, 1.0f, 0.8f}, {0.8f, 0.78f, 0.74f}, {0.8f, 0.8f, 0.8f},  // key: direction, diffuse, specular
+                          {0.8f, 0.6f, 0.6f}, {0.3f, 0.3f, 0.34f}, {0.3f, 0.3f, 0.3f});  // fill: position, diffuse, specular
 
     const double tempo0 = 0.8;
     s.controls = {

@@ -65,17 +65,8 @@ Scene castleTower() {
     s.camera.eye = {-9.0, 9.0, 24.0};
     s.camera.center = {0.0, 6.2, 1.5};
 
-    Light key = gl0();
-    key.position = {-0.6f, 0.9f, 0.8f, 0.0f};
-    key.ambient = {0.12f, 0.12f, 0.12f, 1.0f};
-    key.diffuse = {0.82f, 0.8f, 0.74f, 1.0f};
-    key.specular = {0.5f, 0.5f, 0.5f, 1.0f};
-    Light fill;
-    fill.enabled = true;
-    fill.position = {12.0f, 6.0f, 10.0f, 1.0f};
-    fill.diffuse = {0.28f, 0.3f, 0.36f, 1.0f};
-    fill.specular = {0.2f, 0.2f, 0.2f, 1.0f};
-    s.lights = {key, fill};
+    s.lights = keyAndFill({-0.6f, 0.9f, 0.8f}, {0.82f, 0.8f, 0.74f}, {0.5f, 0.5f, 0.5f},  // key: direction, diffuse, specular
+                          {12.0f, 6.0f, 10.0f}, {0.28f, 0.3f, 0.36f}, {0.2f, 0.2f, 0.2f});  // fill: position, diffuse, specular
 
     s.controls = {
         {"bridge", "drawbridge lowered 0..1 (negative: automatic cycle)", "", -1.0, 1.0, -1.0, 0.5, "Up", "Down"},

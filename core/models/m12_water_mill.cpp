@@ -45,17 +45,8 @@ Scene waterMill() {
     s.camera.eye = {-11.5, 6.2, 10.5};
     s.camera.center = {-1.2, 2.1, -0.8};
 
-    Light key = gl0();
-    key.position = {-0.7f, 1.0f, 0.6f, 0.0f};
-    key.ambient = {0.12f, 0.12f, 0.12f, 1.0f};
-    key.diffuse = {0.8f, 0.78f, 0.72f, 1.0f};
-    key.specular = {0.6f, 0.6f, 0.6f, 1.0f};
-    Light fill;
-    fill.enabled = true;
-    fill.position = {6.0f, 5.0f, 9.0f, 1.0f};
-    fill.diffuse = {0.3f, 0.3f, 0.35f, 1.0f};
-    fill.specular = {0.2f, 0.2f, 0.2f, 1.0f};
-    s.lights = {key, fill};
+    s.lights = keyAndFill({-0.7f, 1.0f, 0.6f}, {0.8f, 0.78f, 0.72f}, {0.6f, 0.6f, 0.6f},  // key: direction, diffuse, specular
+                          {6.0f, 5.0f, 9.0f}, {0.3f, 0.3f, 0.35f}, {0.2f, 0.2f, 0.2f});  // fill: position, diffuse, specular
 
     const double rpm0 = 6.0, sluice0 = 0.8;
     s.controls = {

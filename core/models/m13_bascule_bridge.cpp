@@ -61,17 +61,8 @@ Scene basculeBridge() {
     s.camera.eye = {-15.0, 11.0, 18.0};
     s.camera.center = {0.0, 0.8, -1.0};
 
-    Light key = gl0();
-    key.position = {-0.6f, 1.0f, 0.7f, 0.0f};
-    key.ambient = {0.12f, 0.12f, 0.12f, 1.0f};
-    key.diffuse = {0.8f, 0.78f, 0.72f, 1.0f};
-    key.specular = {0.6f, 0.6f, 0.6f, 1.0f};
-    Light fill;
-    fill.enabled = true;
-    fill.position = {12.0f, 8.0f, 6.0f, 1.0f};
-    fill.diffuse = {0.3f, 0.3f, 0.35f, 1.0f};
-    fill.specular = {0.2f, 0.2f, 0.2f, 1.0f};
-    s.lights = {key, fill};
+    s.lights = keyAndFill({-0.6f, 1.0f, 0.7f}, {0.8f, 0.78f, 0.72f}, {0.6f, 0.6f, 0.6f},  // key: direction, diffuse, specular
+                          {12.0f, 8.0f, 6.0f}, {0.3f, 0.3f, 0.35f}, {0.2f, 0.2f, 0.2f});  // fill: position, diffuse, specular
 
     s.controls = {
         {"bridge", "leaves raised 0..1 (negative: automatic cycle)", "", -1.0, 1.0, -1.0, 0.5, "Down", "Up"},

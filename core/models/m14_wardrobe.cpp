@@ -48,17 +48,8 @@ Scene wardrobe() {
     s.camera.eye = {-2.0, 2.15, 4.0};
     s.camera.center = {0.05, 1.05, 0.15};
 
-    Light key = gl0();
-    key.position = {-0.5f, 0.9f, 1.0f, 0.0f};
-    key.ambient = {0.12f, 0.12f, 0.12f, 1.0f};
-    key.diffuse = {0.75f, 0.73f, 0.68f, 1.0f};
-    key.specular = {0.6f, 0.6f, 0.6f, 1.0f};
-    Light fill;
-    fill.enabled = true;
-    fill.position = {1.5f, 2.5f, 2.5f, 1.0f};
-    fill.diffuse = {0.35f, 0.33f, 0.3f, 1.0f};
-    fill.specular = {0.3f, 0.3f, 0.3f, 1.0f};
-    s.lights = {key, fill};
+    s.lights = keyAndFill({-0.5f, 0.9f, 1.0f}, {0.75f, 0.73f, 0.68f}, {0.6f, 0.6f, 0.6f},  // key: direction, diffuse, specular
+                          {1.5f, 2.5f, 2.5f}, {0.35f, 0.33f, 0.3f}, {0.3f, 0.3f, 0.3f});  // fill: position, diffuse, specular
 
     s.controls = {
         {"door-left", "left door opening 0..1 (negative: automatic)", "", -1.0, 1.0, -1.0, 0.5, "Q", "A"},

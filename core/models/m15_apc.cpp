@@ -63,17 +63,8 @@ Scene apc() {
     s.camera.eye = {-11.0, 17.0, 16.5};
     s.camera.center = {0.0, 0.3, 0.0};
 
-    Light key = gl0();
-    key.position = {-0.5f, 1.0f, 0.6f, 0.0f};
-    key.ambient = {0.12f, 0.12f, 0.12f, 1.0f};
-    key.diffuse = {0.82f, 0.8f, 0.74f, 1.0f};
-    key.specular = {0.6f, 0.6f, 0.6f, 1.0f};
-    Light fill;
-    fill.enabled = true;
-    fill.position = {10.0f, 6.0f, 6.0f, 1.0f};
-    fill.diffuse = {0.3f, 0.3f, 0.35f, 1.0f};
-    fill.specular = {0.2f, 0.2f, 0.2f, 1.0f};
-    s.lights = {key, fill};
+    s.lights = keyAndFill({-0.5f, 1.0f, 0.6f}, {0.82f, 0.8f, 0.74f}, {0.6f, 0.6f, 0.6f},  // key: direction, diffuse, specular
+                          {10.0f, 6.0f, 6.0f}, {0.3f, 0.3f, 0.35f}, {0.2f, 0.2f, 0.2f});  // fill: position, diffuse, specular
 
     const double v0 = 2.4;
     s.controls = {

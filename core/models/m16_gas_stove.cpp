@@ -65,17 +65,8 @@ Scene gasStove() {
     s.camera.eye = {-0.95, 1.5, 1.75};
     s.camera.center = {0.02, 0.5, 0.08};
 
-    Light key = gl0();
-    key.position = {-0.5f, 1.0f, 0.8f, 0.0f};
-    key.ambient = {0.12f, 0.12f, 0.12f, 1.0f};
-    key.diffuse = {0.72f, 0.72f, 0.7f, 1.0f};
-    key.specular = {0.7f, 0.7f, 0.7f, 1.0f};
-    Light fill;
-    fill.enabled = true;
-    fill.position = {1.2f, 1.6f, 1.5f, 1.0f};
-    fill.diffuse = {0.3f, 0.3f, 0.32f, 1.0f};
-    fill.specular = {0.3f, 0.3f, 0.3f, 1.0f};
-    s.lights = {key, fill};
+    s.lights = keyAndFill({-0.5f, 1.0f, 0.8f}, {0.72f, 0.72f, 0.7f}, {0.7f, 0.7f, 0.7f},  // key: direction, diffuse, specular
+                          {1.2f, 1.6f, 1.5f}, {0.3f, 0.3f, 0.32f}, {0.3f, 0.3f, 0.3f});  // fill: position, diffuse, specular
 
     s.controls = {
         {"door", "oven door opening 0..1 (negative: automatic)", "", -1.0, 1.0, -1.0, 0.5, "Down", "Up"},

@@ -1,5 +1,5 @@
-// core/models/parts.h — building blocks shared by models 2–8: materials, parts with a material
-// and normalisation, boxes, rods and lights.
+// core/models/parts.h — building blocks shared by models 2–8 on top of common.h: glass, boxes,
+// rods and lights.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -10,29 +10,14 @@
 
 #include "core/animation.h"
 #include "core/geometry.h"
+#include "core/models/common.h"
 #include "core/scene.h"
 
 namespace lockstep::core::models::parts {
 
-
 using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi, common::mat, common::glow, common::group, common::part, common::T, common::moved;
 
-// A lit material: ambient follows the diffuse colour, specular and shininess give the finish.
-inline Material mat(glm::vec3 diffuse, glm::vec3 specular, float shininess, float ambientScale = 0.6f) {
-    Material m;
-    m.ambient = glm::vec4(diffuse * ambientScale, 1.0f);
-    m.diffuse = glm::vec4(diffuse, 1.0f);
-    m.specular = glm::vec4(specular, 1.0f);
-    m.shininess = shininess;
-    return m;
-}
-// A self-lit material (lamps, screens, embers).
-inline Material glow(glm::vec3 diffuse, glm::vec3 emission) {
-    Material m = mat(diffuse, {0.3f, 0.3f, 0.3f}, 20.0f, 0.3f);
-    m.emission = glm::vec4(emission, 1.0f);
-    return m;
-}
 // Glass-like: drawn blended (alpha in the diffuse), see glassy().
 inline Material glassMat(glm::vec3 diffuse, float alpha, float shininess = 100.0f) {
     Material m = mat(diffuse, {0.9f, 0.9f, 0.9f}, shininess, 0.4f);
@@ -41,30 +26,10 @@ inline Material glassMat(glm::vec3 diffuse, float alpha, float shininess = 100.0
     return m;
 }
 
-inline Node group(std::string name, Ops ops = {}) {
-    Node n;
-    n.name = std::move(name);
-    n.ops = std::move(ops);
-    return n;
-}
-inline Node part(std::string name, Mesh mesh, const Material& m, Ops ops = {}, Submission sub = Submission::BufferObject) {
-    Node n = group(std::move(name), std::move(ops));
-    n.mesh = finish(std::move(mesh));
-    n.front = m;
-    n.submission = sub;
-    n.state.normalize = true;
-    return n;
-}
 // Transparent parts: blended, no depth writes (evaluate() sorts them last, back to front).
-inline Node glassy(Node n) {
-    n.state.blend = true;
-    n.state.depthMask = false;
-    return n;
-}
+inline Node glassy(Node n) { return common::transparent(n); }
 
-inline glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)); }
 inline glm::mat4 R(float deg, float x, float y, float z) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), glm::vec3(x, y, z)); }
-inline Mesh moved(Mesh m, const glm::mat4& xf) { transform(m, xf); return m; }
 inline Mesh boxAt(glm::vec3 size, glm::vec3 centre, Prim mode = Prim::Triangles) { return moved(box(size, mode), T(centre.x, centre.y, centre.z)); }
 inline void add(Mesh& into, const Mesh& m) { append(into, m); }
 // Joins two non-indexed meshes of the same list mode (Quads, Triangles) without expanding them.
