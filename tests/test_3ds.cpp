@@ -339,9 +339,11 @@ TEST(Import3ds, CameraRollAnimSeesTheBoxAndRolls) {
     const glm::dvec3 u0 = viewUp(s, 0.0, &d0), u1 = viewUp(s, 2.0, &d1);
     EXPECT_NEAR(glm::length(d0 - d1), 0.0, 1e-9) << "the camera and its target do not move in this file";
     const double turned = std::atan2(glm::dot(glm::cross(u0, u1), d0), glm::dot(u0, u1)) * 180.0 / 3.14159265358979323846;
-    EXPECT_NEAR(turned, -38.679 - -0.0532, 0.01);  // right-handed about the view direction
+    // lib3ds_matrix_camera's convention: the up vector turns by -roll about the view direction
+    // (the picture by +roll, clockwise), so a roll going negative turns up right-handed.
+    EXPECT_NEAR(turned, -(-38.679 - -0.0532), 0.01);
     const glm::dvec3 u3 = viewUp(s, 3.0);
-    EXPECT_NEAR(std::atan2(glm::dot(glm::cross(u0, u3), d0), glm::dot(u0, u3)) * 180.0 / 3.14159265358979323846, (-77.305 + 0.0532) * 0.75, 0.01);
+    EXPECT_NEAR(std::atan2(glm::dot(glm::cross(u0, u3), d0), glm::dot(u0, u3)) * 180.0 / 3.14159265358979323846, -(-77.305 + 0.0532) * 0.75, 0.01);
     // The loop: at t = duration the roll is back at frame 0's.
     EXPECT_NEAR(glm::length(viewUp(s, s.duration) - u0), 0.0, 1e-9);
     // FOV track (one key, 45 deg), horizontal as in 3D Studio: gluPerspective's fovy is 45 at a

@@ -593,9 +593,11 @@ void clipPlanes(Camera& c, glm::dvec3 mid, double radius) {
 }
 
 // The gluLookAt/gluPerspective camera of a 3DS target camera at `time` (y-up eye and target).
-// Up: world up (+z in the file, +y here), or -x when looking straight along it (as
-// lib3ds_matrix_camera does), made orthogonal to the view direction and turned by the roll angle
-// right-handed about the view direction.
+// Up: world up (+z in the file, +y here), or -x when looking straight along it, made orthogonal to
+// the view direction and turned by the roll angle, as lib3ds_matrix_camera does: its view matrix
+// is rotate(roll, camera y = view direction) * look-at, so a positive roll turns the picture
+// clockwise and the camera's up by -roll about the view direction (right-handed about the
+// camera's backward axis, as 3ds Max rolls a camera about its local z).
 Camera fileCamera(glm::dvec3 eye, glm::dvec3 center, const CameraTracks& tracks, double time, glm::dvec3 mid, double radius) {
     Camera c;
     c.eye = eye;
@@ -606,7 +608,7 @@ Camera fileCamera(glm::dvec3 eye, glm::dvec3 center, const CameraTracks& tracks,
     glm::dvec3 u0 = std::fabs(d.x) > 0 || std::fabs(d.z) > 0 ? glm::dvec3(0, 1, 0) : glm::dvec3(-1, 0, 0);
     u0 = glm::normalize(u0 - d * glm::dot(u0, d));
     const double rr = sampleKeys(tracks.roll, time) * 3.14159265358979323846 / 180.0;
-    c.up = std::cos(rr) * u0 + std::sin(rr) * glm::cross(d, u0);
+    c.up = std::cos(rr) * u0 - std::sin(rr) * glm::cross(d, u0);
     clipPlanes(c, mid, radius);
     return c;
 }
