@@ -1,6 +1,7 @@
 // core/models/common.h — the helpers every built-in model uses: a fixed-function material from
 // colours, a self-lit one, a part (a node with a mesh, its material, ops and submission path), a
-// group, a transformed copy of a mesh, transparency, a key and fill light pair. parts.h (models 2-8), basics.h (9-16) and
+// group, a transformed copy of a mesh, transparency, a key and fill light pair, translation and
+// rotation matrices. parts.h (models 2-8), basics.h (9-16) and
 // kit.h (17-25) bring these into their namespaces and add the pieces their models share.
 #pragma once
 #include <string>
@@ -71,6 +72,8 @@ inline std::vector<Light> keyAndFill(glm::vec3 keyDirection, glm::vec3 keyDiffus
 }
 
 inline glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)); }
+inline glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
+inline glm::mat4 R(float deg, float x, float y, float z) { return R(deg, glm::vec3(x, y, z)); }
 inline Mesh moved(Mesh m, const glm::mat4& xf) {
     geometry::transform(m, xf);
     return m;

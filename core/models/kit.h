@@ -17,7 +17,7 @@
 namespace lockstep::core::models::kit {
 
 using namespace geometry;
-using common::kPi, common::mat, common::glow, common::group, common::part, common::transparent, common::T, common::moved;
+using common::kPi, common::mat, common::glow, common::group, common::part, common::transparent, common::T, common::R, common::moved;
 
 inline Material glassMat(glm::vec3 tint, float alpha) {
     Material m = mat(tint, {0.9f, 0.9f, 0.9f}, 96.0f, 0.5f);
@@ -26,7 +26,6 @@ inline Material glassMat(glm::vec3 tint, float alpha) {
     return m;
 }
 
-inline glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 inline glm::mat4 S(float x, float y, float z) { return glm::scale(glm::mat4(1.0f), glm::vec3(x, y, z)); }
 inline const glm::vec3 kX{1, 0, 0}, kY{0, 1, 0}, kZ{0, 0, 1};
 

@@ -22,11 +22,7 @@ namespace lockstep::core::models {
 namespace {
 
 using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
-
 using namespace basics;
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
 // Tyre around +z (axle), centred on the origin: a revolved rounded section plus chevron lugs.
 Mesh tyre(float ri, float ro, float w, int lugs) {

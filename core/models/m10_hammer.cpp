@@ -21,11 +21,7 @@ namespace lockstep::core::models {
 namespace {
 
 using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
-
 using namespace basics;
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
 // Geometry shared by the drivers (metres). The pivot is the hand; the handle lies along +x.
 constexpr double kPivotX = -0.32, kPivotY = 0.205, kL = 0.32, kFace = 0.058;  // face below the handle axis

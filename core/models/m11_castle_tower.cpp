@@ -20,11 +20,7 @@ namespace lockstep::core::models {
 namespace {
 
 using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
-
 using namespace basics;
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
 constexpr double kGateZ = 3.0;      // front face of the gatehouse, where the hinge is
 constexpr double kSpan = 3.4;       // bridge length (the moat is 3 m wide)

@@ -21,11 +21,7 @@ namespace lockstep::core::models {
 namespace {
 
 using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
-
 using namespace basics;
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
 constexpr float kWheelX = -3.15f, kWheelY = 1.75f, kWheelR = 1.8f, kWheelW = 0.9f;
 constexpr float kFlumeY = kWheelY + kWheelR + 0.3f;  // flume bottom

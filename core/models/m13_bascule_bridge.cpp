@@ -23,11 +23,7 @@ namespace lockstep::core::models {
 namespace {
 
 using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
-
 using namespace basics;
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
 constexpr float kHalf = 4.0f;   // half the canal's width: hinges at x = +-kHalf
 constexpr double kCycle = 20.0;

@@ -20,10 +20,7 @@ namespace lockstep::core::models {
 namespace {
 
 using namespace geometry;
-
 using namespace basics;
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
 constexpr float kW = 1.6f, kH = 2.1f, kD = 0.6f, kT = 0.03f;  // outer size and board thickness
 constexpr float kDoorBottom = 0.56f;

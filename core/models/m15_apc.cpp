@@ -21,11 +21,7 @@ namespace lockstep::core::models {
 namespace {
 
 using namespace geometry;
-constexpr double kPi = 3.14159265358979323846;
-
 using namespace basics;
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
 constexpr double kRadius = 5.0;          // circle driven by the middle of the rear axle pair
 constexpr float kWheelR = 0.56f, kWheelW = 0.38f, kTrack = 1.22f;

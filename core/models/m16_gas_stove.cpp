@@ -21,10 +21,7 @@ namespace lockstep::core::models {
 namespace {
 
 using namespace geometry;
-
 using namespace basics;
-glm::mat4 T(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 R(float deg, glm::vec3 axis) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis); }
 
 constexpr float kW = 0.6f, kD = 0.6f, kH = 0.85f;
 constexpr double kCycle = 10.0;

@@ -16,7 +16,7 @@
 namespace lockstep::core::models::parts {
 
 using namespace geometry;
-using common::kPi, common::mat, common::glow, common::group, common::part, common::T, common::moved;
+using common::kPi, common::mat, common::glow, common::group, common::part, common::T, common::R, common::moved;
 
 // Glass-like: drawn blended (alpha in the diffuse), see glassy().
 inline Material glassMat(glm::vec3 diffuse, float alpha, float shininess = 100.0f) {
@@ -29,7 +29,6 @@ inline Material glassMat(glm::vec3 diffuse, float alpha, float shininess = 100.0
 // Transparent parts: blended, no depth writes (evaluate() sorts them last, back to front).
 inline Node glassy(Node n) { return common::transparent(n); }
 
-inline glm::mat4 R(float deg, float x, float y, float z) { return glm::rotate(glm::mat4(1.0f), glm::radians(deg), glm::vec3(x, y, z)); }
 inline Mesh boxAt(glm::vec3 size, glm::vec3 centre, Prim mode = Prim::Triangles) { return moved(box(size, mode), T(centre.x, centre.y, centre.z)); }
 inline void add(Mesh& into, const Mesh& m) { append(into, m); }
 // Joins two non-indexed meshes of the same list mode (Quads, Triangles) without expanding them.
