@@ -254,6 +254,20 @@ struct VkBackend::Impl {
         return {};
     }
 
+    // Submits one recorded command buffer and waits for it on the backend's fence. `trace`: the
+    // suffix for the two traced calls ("" or " [readback]"), or nullptr for untraced work.
+    Status submitAndWait(VkCommandBuffer c, const char* trace) {
+        VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+        si.commandBufferCount = 1;
+        si.pCommandBuffers = &c;
+        VK_TRY(vkResetFences(device, 1, &fence));
+        VK_TRY(vkQueueSubmit(queue, 1, &si, fence));
+        if (trace) log(std::string("vkQueueSubmit(1 command buffer, fence)") + trace);
+        VK_TRY(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+        if (trace) log(std::string("vkWaitForFences(fence)") + trace);
+        return {};
+    }
+
     template <typename T>
     Status uploadArray(const std::vector<T>& data, VkBufferUsageFlags usage, Buffer& b, const char* what) {
         LOCKSTEP_TRY(createBuffer(VkDeviceSize(data.size() * sizeof(T)), usage, b, what));
@@ -810,12 +824,7 @@ Status VkBackend::Impl::uploadTexture(int w, int h, const std::uint8_t* rgba, Te
     b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     vkCmdPipelineBarrier(uploadCmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
     VK_TRY(vkEndCommandBuffer(uploadCmd));
-    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    si.commandBufferCount = 1;
-    si.pCommandBuffers = &uploadCmd;
-    VK_TRY(vkResetFences(device, 1, &fence));
-    VK_TRY(vkQueueSubmit(queue, 1, &si, fence));
-    VK_TRY(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    LOCKSTEP_TRY(submitAndWait(uploadCmd, nullptr));
     destroyBuffer(staging);
     return {};
 }
@@ -1242,14 +1251,7 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     log("vkEndCommandBuffer()");
 
     // --- 11. submit and wait (the render pass leaves colour and depth in TRANSFER_SRC_OPTIMAL) ---
-    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    si.commandBufferCount = 1;
-    si.pCommandBuffers = &cmd;
-    VK_TRY(vkResetFences(device, 1, &fence));
-    VK_TRY(vkQueueSubmit(queue, 1, &si, fence));
-    log("vkQueueSubmit(1 command buffer, fence)");
-    VK_TRY(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
-    log("vkWaitForFences(fence)");
+    LOCKSTEP_TRY(submitAndWait(cmd, ""));
     haveFrame = true;
     return {};
 }
@@ -1283,14 +1285,7 @@ Status VkBackend::Impl::readback(core::Image& out) {
     log("vkCmdPipelineBarrier(TRANSFER_WRITE -> HOST_READ on both readback buffers)");
     VK_TRY(vkEndCommandBuffer(readCmd));
     log("vkEndCommandBuffer() [readback]");
-    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    si.commandBufferCount = 1;
-    si.pCommandBuffers = &readCmd;
-    VK_TRY(vkResetFences(device, 1, &fence));
-    VK_TRY(vkQueueSubmit(queue, 1, &si, fence));
-    log("vkQueueSubmit(1 command buffer, fence) [readback]");
-    VK_TRY(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
-    log("vkWaitForFences(fence) [readback]");
+    LOCKSTEP_TRY(submitAndWait(readCmd, " [readback]"));
 
     out.resize(width, height);
     const auto* rgba = static_cast<const std::uint8_t*>(colorReadback.mapped);
