@@ -20,14 +20,6 @@ using namespace parts;
 constexpr float kW = 0.70f, kD = 0.66f, kH = 1.80f, kFootH = 0.04f, kWall = 0.035f;
 constexpr float kSplit = 1.25f;  // top of the fridge compartment (freezer above), from the cabinet's bottom
 
-// 0 -> 1 -> 0 within [t0, t0 + len) of a loop of `period`, resting at both ends; 0 elsewhere.
-double window(double t, double t0, double len, double period) {
-    double u = std::fmod(t, period);
-    if (u < 0) u += period;
-    if (u < t0 || u >= t0 + len) return 0.0;
-    return anim::easedPingPong(u - t0, 0.0, 1.0, len);
-}
-
 }  // namespace
 
 Scene refrigerator() {

@@ -17,14 +17,6 @@ namespace lockstep::core::models {
 namespace {
 using namespace parts;
 
-// 0 -> 1 -> 0 within [t0, t0 + len) of a loop of `period`, resting at both ends; 0 elsewhere.
-double window(double t, double t0, double len, double period) {
-    double u = std::fmod(t, period);
-    if (u < 0) u += period;
-    if (u < t0 || u >= t0 + len) return 0.0;
-    return anim::easedPingPong(u - t0, 0.0, 1.0, len);
-}
-
 // An open drawer box behind a front panel: front face at z = 0, body back to z = -depth.
 // Front panel and body come separately (different woods).
 Mesh drawerBody(float w, float h, float depth) {

@@ -17,14 +17,6 @@ namespace lockstep::core::models {
 namespace {
 using namespace parts;
 
-// 0 -> 1 -> 0 within [t0, t0 + len) of a loop of `period`, resting at both ends; 0 elsewhere.
-double window(double t, double t0, double len, double period) {
-    double u = std::fmod(t, period);
-    if (u < 0) u += period;
-    if (u < t0 || u >= t0 + len) return 0.0;
-    return anim::easedPingPong(u - t0, 0.0, 1.0, len);
-}
-
 constexpr float kLogR = 0.11f, kPitch = 0.2f;
 constexpr float kHalfX = 1.5f, kHalfZ = 1.3f;  // log centre lines of the walls
 constexpr int kRows = 10;

@@ -52,6 +52,15 @@ inline Mesh rod(glm::vec3 a, glm::vec3 b, float r, int segments = 8, bool caps =
     return m;
 }
 
+// 0 -> 1 -> 0 within [t0, t0 + len) of a loop of `period`, resting at both ends; 0 elsewhere
+// (a door or drawer that opens and closes once per loop).
+inline double window(double t, double t0, double len, double period) {
+    double u = std::fmod(t, period);
+    if (u < 0) u += period;
+    if (u < t0 || u >= t0 + len) return 0.0;
+    return anim::easedPingPong(u - t0, 0.0, 1.0, len);
+}
+
 // Key light: directional, world-fixed, from the front-left-top; fill: positional, warm, right.
 inline Light keyLight(glm::vec3 dir = {-0.5f, 1.0f, 0.8f}) {
     Light l = gl0();
