@@ -773,18 +773,25 @@ Status importImpl(const std::string& path, Scene& out) {
         if ((!clip.channels.empty() && (camNodeExists || targetExists)) || tracks.roll.size() > 1 || tracks.fov.size() > 1) {
             const Camera rest = c;
             const double loop = s.duration;  // the roll/FOV tracks loop with the clip
-            s.cameraDriver = [rest, eye, center, tracks, mid, radius, camName, camNodeExists, targetExists, loop](const Scene& sc, const EvalContext& ctx) {
+            // The rest pose is frame 0; each node's motion since frame 0 moves the eye / centre, so
+            // the driver keeps the offset from the node's frame-0 world position (3DS files have
+            // no controls: that position is fixed).
+            auto offsetFrom = [&s](const std::string& node, glm::dvec3 p) {
+                Mat4 m0;
+                return worldTransform(s, node, 0.0, {}, m0) ? p - glm::dvec3(transformPoint(m0, {0, 0, 0, 1})) : p;
+            };
+            const glm::dvec3 eyeOffset = camNodeExists ? offsetFrom(camName, eye) : eye;
+            const glm::dvec3 centerOffset = targetExists ? offsetFrom(camName + ".Target", center) : center;
+            s.cameraDriver = [rest, eyeOffset, centerOffset, tracks, mid, radius, camName, camNodeExists, targetExists, loop](const Scene& sc,
+                                                                                                                          const EvalContext& ctx) {
                 const ControlValues none;
                 const ControlValues& v = ctx.values ? *ctx.values : none;
-                // The rest pose is frame 0; each node's motion since frame 0 moves the eye / centre.
-                auto moved = [&](const std::string& node, glm::dvec3 p) {
-                    Mat4 m0, m;
-                    if (worldTransform(sc, node, 0.0, v, m0) && worldTransform(sc, node, ctx.time, v, m))
-                        p += glm::dvec3(transformPoint(m, {0, 0, 0, 1})) - glm::dvec3(transformPoint(m0, {0, 0, 0, 1}));
-                    return p;
+                auto at = [&](const std::string& node, glm::dvec3 offset) {
+                    Mat4 m;
+                    return worldTransform(sc, node, ctx.time, v, m) ? glm::dvec3(transformPoint(m, {0, 0, 0, 1})) + offset : offset;
                 };
-                const glm::dvec3 e = camNodeExists ? moved(camName, eye) : eye;
-                const glm::dvec3 t = targetExists ? moved(camName + ".Target", center) : center;
+                const glm::dvec3 e = camNodeExists ? at(camName, eyeOffset) : eyeOffset;
+                const glm::dvec3 t = targetExists ? at(camName + ".Target", centerOffset) : centerOffset;
                 const glm::dvec3 d = t - e;
                 if (!(glm::length(d) > 1e-9) || !std::isfinite(d.x + d.y + d.z)) return rest;
                 return fileCamera(e, t, tracks, loop > 0.0 ? std::fmod(ctx.time, loop) : ctx.time, mid, radius);
