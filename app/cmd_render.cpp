@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "app/commands.h"
+#include "app/diagnose.h"
 #include "backend_gl/gl_backend.h"
 #include "backend_vk/vk_backend.h"
 #include "core/image.h"
@@ -94,8 +95,10 @@ int run(const RenderArgs& a) {
     std::printf("scene  %s, t = %.3f s, %dx%d, %zu draws\n", scene.name.c_str(), a.time, w, h, frame.draws.size());
     core::Image gl, vk;
     core::Trace glTrace, vkTrace;
+    std::unique_ptr<backend_gl::GlBackend> glBackend;  // kept to name the draw behind a disagreement
+    std::unique_ptr<backend_vk::VkBackend> vkBackend;
     if (wantGl) {
-        std::unique_ptr<backend_gl::GlBackend> b;
+        std::unique_ptr<backend_gl::GlBackend>& b = glBackend;
         core::Status s = backend_gl::createGlBackend(driver, b);
         if (s && a.trace) b->setTrace(&glTrace);
         if (s) s = b->render(frame, gl);
@@ -106,7 +109,7 @@ int run(const RenderArgs& a) {
             return fail(kFailure, s.message());
     }
     if (wantVk) {
-        std::unique_ptr<backend_vk::VkBackend> b;
+        std::unique_ptr<backend_vk::VkBackend>& b = vkBackend;
         backend_vk::VkOptions opt;
         opt.validation = a.validation;
         core::Status s = backend_vk::createVkBackend(opt, b);
@@ -141,6 +144,11 @@ int run(const RenderArgs& a) {
     if (!s) return fail(kFailure, s.message());
     std::printf("wrote  %sgl.png vk.png diff.png mask.png side-by-side.png gl-depth.png vk-depth.png\n", dir.c_str());
     std::printf("compare (%s)\n%s\n", tol.describe().c_str(), cmp.summary().c_str());
+    if (!cmp.pass()) {
+        if (glBackend) glBackend->setTrace(nullptr);
+        if (vkBackend) vkBackend->setTrace(nullptr);
+        std::printf("%s", describeDisagreement(frame, gl, vk, cmp, glBackend.get(), vkBackend.get()).c_str());
+    }
     return cmp.pass() ? kOk : kMismatch;
 }
 

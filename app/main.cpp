@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     lockstep::app::addAgreement(app, result);
     lockstep::app::addExport(app, result);
     lockstep::app::addContactSheet(app, result);
+    lockstep::app::addFuzz(app, result);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -130,6 +130,7 @@ Comparison compare(const Image& a, const Image& b, const Tolerance& tol) {
                 const int d = channelDiff(a, b, p, c);
                 r.maxChannelDiff[c] = std::max(r.maxChannelDiff[c], d);
                 differs = differs || d != 0;
+                if (d > r.worstDiff) { r.worstDiff = d; r.worstX = x; r.worstY = y; }
             }
             if (differs) {
                 r.colorPixelsDiffering++;
@@ -139,6 +140,7 @@ Comparison compare(const Image& a, const Image& b, const Tolerance& tol) {
             if (std::memcmp(&da, &db, sizeof da) != 0) {
                 r.depthPixelsDiffering++;
                 const float d = std::fabs(da - db);
+                if (!(d <= r.maxDepthDiff) || r.worstDepthX < 0) { r.worstDepthX = x; r.worstDepthY = y; }
                 if (!(d <= r.maxDepthDiff)) r.maxDepthDiff = std::isnan(d) ? INFINITY : d;
                 if (!(d <= tol.depthAbs)) r.depthPixelsFailing++;
             }
@@ -181,12 +183,15 @@ std::vector<std::uint8_t> encodeDepthPng(const Image& im) {
     return encodePng(im.width, im.height, 1, g.data());
 }
 
+// A channel difference as a visible grey level: 0 stays black, 1 LSB is 96, then x16 on top.
+static std::uint8_t amplified(int d) { return d == 0 ? 0 : std::uint8_t(std::min(255, 80 + d * 16)); }
+
 std::vector<std::uint8_t> encodeDiffPng(const Image& a, const Image& b) {
     if (!sameSize(a, b)) return {};
     std::vector<std::uint8_t> out(a.rgba.size());
     for (std::size_t p = 0; p < a.rgba.size() / 4; p++) {
-        for (int c = 0; c < 3; c++) out[p * 4 + c] = std::uint8_t(std::min(255, channelDiff(a, b, p, c) * 16));
-        const int da = channelDiff(a, b, p, 3) * 16;  // alpha differences show as white
+        for (int c = 0; c < 3; c++) out[p * 4 + c] = amplified(channelDiff(a, b, p, c));
+        const int da = amplified(channelDiff(a, b, p, 3)) / 2;  // alpha differences show as grey
         for (int c = 0; c < 3; c++) out[p * 4 + c] = std::uint8_t(std::max<int>(out[p * 4 + c], std::min(255, da)));
         out[p * 4 + 3] = 255;
     }
@@ -232,7 +237,9 @@ Status writeSideBySidePng(const Image& a, const Image& b, const std::string& pat
             std::uint8_t* rd = &out[(std::size_t(y) * w + x + 2 * (a.width + gap)) * 4];
             std::memcpy(ra, &a.rgba[p * 4], 4);
             std::memcpy(rb, &b.rgba[p * 4], 4);
-            for (int c = 0; c < 3; c++) rd[c] = std::uint8_t(std::min(255, channelDiff(a, b, p, c) * 16));
+            for (int c = 0; c < 3; c++) rd[c] = amplified(channelDiff(a, b, p, c));
+            const int da = amplified(channelDiff(a, b, p, 3)) / 2;
+            for (int c = 0; c < 3; c++) rd[c] = std::uint8_t(std::max<int>(rd[c], da));
             ra[3] = rb[3] = rd[3] = 255;
         }
     return writePng(path, w, h, 4, out.data());

@@ -45,6 +45,10 @@ struct Comparison {
     std::size_t depthPixelsFailing = 0;
     bool colorExact() const { return !sizeMismatch && colorPixelsDiffering == 0; }
     bool depthExact() const { return !sizeMismatch && depthPixelsDiffering == 0; }
+    // The worst pixel (largest channel difference; the first such in reading order), row 0 at the
+    // top, and the worst depth sample; -1 when the buffers agree there.
+    int worstX = -1, worstY = -1, worstDiff = 0;
+    int worstDepthX = -1, worstDepthY = -1;
     bool colorPass = false, depthPass = false;
     bool pass() const { return colorPass && depthPass; }
     std::string summary() const;  // one line per buffer, for people
@@ -61,7 +65,8 @@ std::vector<std::uint8_t> encodeErrorMaskPng(const Image& a, const Image& b, con
 // PNG output. Every writer writes to a temporary file and renames it: whole or not at all.
 Status writeColorPng(const Image& im, const std::string& path);
 Status writeDepthPng(const Image& im, const std::string& path);   // depth as greyscale, near = dark
-// |a-b| per channel amplified (x16, clamped), alpha forced opaque; identical pixels are black.
+// |a-b| per channel amplified (x16, clamped) and lifted so that a 1-LSB difference shows (any
+// differing channel is at least 96); alpha differences show as grey; identical pixels are black.
 Status writeDiffPng(const Image& a, const Image& b, const std::string& path);
 // Red where the pixel fails the tolerance, grey where it differs within tolerance, black where equal.
 Status writeErrorMaskPng(const Image& a, const Image& b, const Tolerance& tol, const std::string& path);

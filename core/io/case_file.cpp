@@ -459,6 +459,51 @@ struct Parser {
         chain.pop_back();
     }
 
+    // "scene": a built-in model's whole frame (its camera, lights and draws) at a time and control
+    // values, optionally only some of its draws and lights (what `lockstep fuzz` shrinks to).
+    void scene(const Json& root) {
+        for (const char* k : {"time", "clear", "viewport", "depthRange", "projection", "view", "textureMatrix", "lightModel", "lights",
+                              "materials", "nodes"})
+            if (root.contains(k)) fail(k, "cannot be combined with \"scene\" (the model's frame gives it)");
+        const Json& s = root["scene"];
+        keys(s, "scene", {"model", "time", "controls", "draws", "lights"});
+        if (!s.contains("model")) fail("scene.model", "missing (a built-in model, see `lockstep list`)");
+        const std::string model = text(s["model"], "scene.model");
+        const ModelInfo* info = findModel(model);
+        if (!info) fail("scene.model", "no built-in model named '" + model + "'");
+        const Scene built = info->build();
+        ControlValues values;
+        if (s.contains("controls")) {
+            std::vector<std::string> names;
+            for (const Control& c : built.controls) names.push_back(c.name);
+            keys(s["controls"], "scene.controls", names);
+            for (auto it = s["controls"].begin(); it != s["controls"].end(); ++it) values[it.key()] = number(it.value(), "scene.controls." + it.key());
+        }
+        const double t = s.contains("time") ? number(s["time"], "scene.time") : 0.0;
+        Frame f = evaluate(built, t, values, frame.width, frame.height);
+        if (s.contains("draws")) {
+            const Json& d = s["draws"];
+            if (!d.is_array()) fail("scene.draws", "expected an array of draw indices");
+            std::vector<Draw> kept;
+            int last = -1;
+            for (std::size_t i = 0; i < d.size(); i++) {
+                const int k = integer(d[i], idx("scene.draws", i), 0, int(f.draws.size()) - 1);
+                if (k <= last) fail(idx("scene.draws", i), "draw indices must increase");
+                last = k;
+                kept.push_back(f.draws[std::size_t(k)]);
+            }
+            f.draws = std::move(kept);
+        }
+        if (s.contains("lights")) {
+            const Json& l = s["lights"];
+            if (!l.is_array()) fail("scene.lights", "expected an array of light indices 0..7 to keep");
+            std::array<bool, 8> keep{};
+            for (std::size_t i = 0; i < l.size(); i++) keep[std::size_t(integer(l[i], idx("scene.lights", i), 0, 7))] = true;
+            for (std::size_t i = 0; i < 8; i++) if (!keep[i]) f.lights[i].enabled = false;
+        }
+        frame = std::move(f);
+    }
+
     Tolerance tolerance(const Json& j, const std::string& path) {
         if (j.is_string()) {
             if (j != "exact") fail(path, "expected \"exact\" or an object with channelLsb, pixelBudget, edgeAware, depthAbs, depthBudget, why");
@@ -479,7 +524,7 @@ struct Parser {
 
     void parse(const Json& root, Case& c) {
         keys(root, "", {"name", "section", "description", "size", "time", "clear", "viewport", "depthRange", "projection", "view",
-                        "textureMatrix", "lightModel", "lights", "materials", "nodes", "compare", "probes"});
+                        "textureMatrix", "lightModel", "lights", "materials", "nodes", "compare", "probes", "scene"});
         if (!root.contains("name")) fail("name", "missing (a unique case name, e.g. \"lighting/spot_cutoff\")");
         c.name = text(root["name"], "name");
         c.section = root.contains("section") ? text(root["section"], "section") : c.name.substr(0, c.name.find('/'));
@@ -535,7 +580,8 @@ struct Parser {
             if (!ms.is_object()) fail("materials", "expected an object of named materials");
             for (auto it = ms.begin(); it != ms.end(); ++it) materials[it.key()] = parseMaterial(it.value(), "materials." + it.key());
         }
-        if (!root.contains("nodes") && !root.contains("clear")) fail("nodes", "missing (a case draws nodes, or at least clears)");
+        if (root.contains("scene")) scene(root);
+        else if (!root.contains("nodes") && !root.contains("clear")) fail("nodes", "missing (a case draws nodes, or at least clears)");
         if (root.contains("nodes")) {
             const Json& ns = root["nodes"];
             if (!ns.is_array()) fail("nodes", "expected an array of nodes");
