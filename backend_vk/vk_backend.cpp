@@ -52,8 +52,8 @@ struct EdgeFlagGeometry {
 
 struct MeshGpu {
     Buffer positions, normals, colors, texcoords;
-    std::map<std::pair<bool, bool>, std::pair<Buffer, PrimitiveList>> lists;  // (flat, indexedPath)
-    std::map<std::pair<bool, bool>, EdgeFlagGeometry> edgeFlagged;         // same key, built on first use
+    std::map<std::string, std::pair<Buffer, PrimitiveList>> lists;  // by splitKey(SplitRules)
+    std::map<std::string, EdgeFlagGeometry> edgeFlagged;         // same key, built on first use
 };
 
 // Specialisation constants of ff.vert / ff.frag (the fixed-function state key), by slot.
@@ -368,8 +368,8 @@ struct VkBackend::Impl {
 
     Status init(const VkOptions& opt);
     Status ensureTarget(int w, int h);
-    Status ensureMesh(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu*& gpu, const std::pair<Buffer, PrimitiveList>*& list);
-    Status ensureEdgeFlagged(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu& gpu, const PrimitiveList& list, const EdgeFlagGeometry*& out);
+    Status ensureMesh(const core::Mesh& mesh, const SplitRules& rules, MeshGpu*& gpu, const std::pair<Buffer, PrimitiveList>*& list);
+    Status ensureEdgeFlagged(const core::Mesh& mesh, const SplitRules& rules, MeshGpu& gpu, const PrimitiveList& list, const EdgeFlagGeometry*& out);
     Status pipeline(const PipelineKey& key, VkPipeline& out);
     Status uploadTexture(int w, int h, const std::uint8_t* rgba, TextureGpu& out);
     Status textureSet(const core::Draw* d, VkDescriptorSet& out);
@@ -695,7 +695,14 @@ Status VkBackend::Impl::ensureTarget(int w, int h) {
     return {};
 }
 
-Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu*& gpu,
+// The cache key of one way of splitting a mesh's primitives.
+static std::string splitKey(const SplitRules& r) {
+    std::string k = {r.flat ? 'f' : 's', r.indexedPath ? 'i' : 'n', r.asList ? 'l' : 'p'};
+    for (bool c : r.pipelineChunks) k += c ? '1' : '0';
+    return k;
+}
+
+Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, const SplitRules& rules, MeshGpu*& gpu,
                                    const std::pair<Buffer, PrimitiveList>*& list) {
     auto it = meshes.find(mesh.id);
     if (it == meshes.end()) {
@@ -721,11 +728,11 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool index
         it = meshes.emplace(mesh.id, std::move(m)).first;
     }
     gpu = &it->second;
-    auto key = std::make_pair(flat, indexedPath);
+    const std::string key = splitKey(rules);
     auto lit = gpu->lists.find(key);
     if (lit == gpu->lists.end()) {
         std::pair<Buffer, PrimitiveList> entry;
-        entry.second = convertPrimitives(mesh, flat, indexedPath);
+        entry.second = convertPrimitives(mesh, rules);
         LOCKSTEP_TRY(uploadArray(entry.second.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, entry.first, "indices"));
         lit = gpu->lists.emplace(key, std::move(entry)).first;
     }
@@ -735,9 +742,9 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool index
 
 // Every triangle of `list` with three corners of its own (the mesh's attributes copied), a one-hot
 // corner coordinate and the triangle's internal-edge mask on each corner, drawn 0, 1, 2, ...
-Status VkBackend::Impl::ensureEdgeFlagged(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu& gpu, const PrimitiveList& list,
+Status VkBackend::Impl::ensureEdgeFlagged(const core::Mesh& mesh, const SplitRules& rules, MeshGpu& gpu, const PrimitiveList& list,
                                           const EdgeFlagGeometry*& out) {
-    const auto key = std::make_pair(flat, indexedPath);
+    const std::string key = splitKey(rules);
     if (auto it = gpu.edgeFlagged.find(key); it != gpu.edgeFlagged.end()) { out = &it->second; return {}; }
     const std::size_t corners = list.indices.size();
     std::vector<glm::vec4> positions(corners), colors(corners, glm::vec4(1.0f));
@@ -1071,6 +1078,36 @@ static unsigned variantFor(const core::FFUniforms& u, const core::Draw& d) {
     return v;
 }
 
+// Which chunks of a GL_QUADS / GL_QUAD_STRIP draw llvmpipe's draw module sends down its pipeline
+// path (draw_pt_fetch_shade_pipeline_llvm.c): all of them with an unfilled polygon mode; else a
+// chunk whose vertices include one outside the clip volume (the vertex shader's clip mask: x > w,
+// x + w < 0, the same for y and z; no guard band). Only the non-indexed path is told apart: an
+// indexed draw splits quads along v1-v3 on both paths. The clip positions are computed the way
+// ff.vert computes gl_Position (MUL + 3 MAD by columns, unfused), so the test agrees with GL's.
+static std::vector<bool> pipelineChunks(const core::Mesh& mesh, const core::FFUniforms& u, bool indexedPath, bool unfilled) {
+    const std::size_t n = mesh.vertexCount();
+    const bool strip = mesh.mode == core::Prim::QuadStrip;
+    const std::size_t quads = strip ? (n >= 4 ? (n - 2) / 2 : 0) : n / 4;
+    const std::size_t perChunk = strip ? kStripQuadsPerChunk : kQuadsPerChunk;
+    std::vector<bool> chunks((quads + perChunk - 1) / perChunk, unfilled);
+    if (unfilled || indexedPath) return chunks;
+    auto outside = [&](std::size_t k) {
+        const glm::vec4 v = mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]];
+        glm::vec4 t = u.mvp[0] * v.x;
+        t = v.y * u.mvp[1] + t;
+        t = v.z * u.mvp[2] + t;
+        t = v.w * u.mvp[3] + t;
+        return t.x > t.w || t.x + t.w < 0.0f || t.y > t.w || t.y + t.w < 0.0f || t.z > t.w || t.z + t.w < 0.0f;
+    };
+    for (std::size_t c = 0; c < chunks.size(); c++) {
+        // the chunk's vertices: quads c*perChunk .. ; a strip's chunks share their two edge vertices
+        const std::size_t first = strip ? c * perChunk * 2 : c * perChunk * 4;
+        const std::size_t last = std::min(n, strip ? first + perChunk * 2 + 2 : first + perChunk * 4);
+        for (std::size_t k = first; k < last && !chunks[c]; k++) chunks[c] = outside(k);
+    }
+    return chunks;
+}
+
 // ---------------------------------------------------------------------------------------------
 Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     // Check what cannot be drawn, before touching anything.
@@ -1117,6 +1154,7 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         VkDescriptorSet textureSet;
         float biasUnits, biasFactor;
         const char* pass;
+        uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
     };
     std::vector<Recorded> recs;
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
@@ -1129,48 +1167,67 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         // immediate-mode path as a plain vertex stream, and non-indexed meshes use glDrawArrays.
         const bool indexedPath = !d.mesh->indices.empty() && d.submission != core::Submission::Immediate &&
                                  d.submission != core::Submission::ArrayElement;
+        const core::Prim mode = d.mesh->mode;
+        const bool polygonMesh = mode != core::Prim::Points && mode != core::Prim::Lines && mode != core::Prim::LineStrip &&
+                                 mode != core::Prim::LineLoop;
+        const bool unfilled = polygonMesh && (st.polygonFront != core::PolygonMode::Fill || st.polygonBack != core::PolygonMode::Fill);
+        // Different front and back modes: GL rasterises the primitives in order, each in its
+        // facing's mode; one pipeline has one mode, so each primitive is recorded on its own.
+        const bool perPrimitive = polygonMesh && st.polygonFront != st.polygonBack;
+        const core::FFUniforms u = core::ffUniforms(frame, d);
+        SplitRules rules;
+        rules.flat = flat;
+        rules.indexedPath = indexedPath;
+        rules.asList = perPrimitive;
+        if (mode == core::Prim::Quads || mode == core::Prim::QuadStrip) rules.pipelineChunks = pipelineChunks(*d.mesh, u, indexedPath, unfilled);
         MeshGpu* gpu = nullptr;
         const std::pair<Buffer, PrimitiveList>* list = nullptr;
-        LOCKSTEP_TRY(ensureMesh(*d.mesh, flat, indexedPath, gpu, list));
+        LOCKSTEP_TRY(ensureMesh(*d.mesh, rules, gpu, list));
         VkDescriptorSet texSet = VK_NULL_HANDLE;
         LOCKSTEP_TRY(textureSet(&d, texSet));
-        const core::FFUniforms u = core::ffUniforms(frame, d);
         const uint32_t offset = uint32_t(uniformStride * i);
         std::memcpy(static_cast<char*>(uniforms.mapped) + offset, &u, sizeof(u));
 
         const Topology topo = list->second.topology;
         const bool points = isPointTopology(topo), lines = isLineTopology(topo), polygons = !points && !lines;
-        struct Pass { core::PolygonMode mode; core::CullMode cull; const char* name; };
+        struct Pass { core::PolygonMode mode; core::CullMode cull; const char* name; VkPipeline pipeline; const EdgeFlagGeometry* edges; bool bias; };
         std::vector<Pass> passes;
         if (!polygons || st.polygonFront == st.polygonBack) {
-            passes.push_back({polygons ? st.polygonFront : core::PolygonMode::Fill, st.cull, ""});
+            passes.push_back({polygons ? st.polygonFront : core::PolygonMode::Fill, st.cull, "", VK_NULL_HANDLE, nullptr, false});
         } else {
             const bool frontCulled = st.cull == core::CullMode::Front || st.cull == core::CullMode::FrontAndBack;
             const bool backCulled = st.cull == core::CullMode::Back || st.cull == core::CullMode::FrontAndBack;
-            if (!frontCulled) passes.push_back({st.polygonFront, core::CullMode::Back, " (front faces)"});
-            if (!backCulled) passes.push_back({st.polygonBack, core::CullMode::Front, " (back faces)"});
+            if (!frontCulled) passes.push_back({st.polygonFront, core::CullMode::Back, " (front faces)", VK_NULL_HANDLE, nullptr, false});
+            if (!backCulled) passes.push_back({st.polygonBack, core::CullMode::Front, " (back faces)", VK_NULL_HANDLE, nullptr, false});
         }
-        for (const Pass& pass : passes) {
+        for (Pass& pass : passes) {
             const bool pointRaster = points || (polygons && pass.mode == core::PolygonMode::Point);
             const bool lineRaster = lines || (polygons && pass.mode == core::PolygonMode::Line);
             // GL offsets polygons only, by the mode they are rasterised in.
-            const bool bias = polygons && ((pass.mode == core::PolygonMode::Fill && st.polygonOffsetFill) ||
-                                           (pass.mode == core::PolygonMode::Line && st.polygonOffsetLine) ||
-                                           (pass.mode == core::PolygonMode::Point && st.polygonOffsetPoint));
+            pass.bias = polygons && ((pass.mode == core::PolygonMode::Fill && st.polygonOffsetFill) ||
+                                     (pass.mode == core::PolygonMode::Line && st.polygonOffsetLine) ||
+                                     (pass.mode == core::PolygonMode::Point && st.polygonOffsetPoint));
             // GL's edge flags: the diagonals of split quads and polygons are not drawn in GL_LINE and
             // GL_POINT modes (see ff.frag).
-            const EdgeFlagGeometry* edges = nullptr;
             if (polygons && pass.mode != core::PolygonMode::Fill && !list->second.internalEdges.empty())
-                LOCKSTEP_TRY(ensureEdgeFlagged(*d.mesh, flat, indexedPath, *gpu, list->second, edges));
+                LOCKSTEP_TRY(ensureEdgeFlagged(*d.mesh, rules, *gpu, list->second, pass.edges));
             PipelineKey key{topo, pass.cull, st.frontFace, st.depthTest, st.depthMask, st.depthFunc, st.blend, st.blendSrc, st.blendDst,
-                            pass.mode, lineRaster ? st.lineWidth : 1.0f, bias, variantFor(u, d) | (edges ? shaders::kFFVariantEdgeFlags : 0u),
+                            pass.mode, lineRaster ? st.lineWidth : 1.0f, pass.bias, variantFor(u, d) | (pass.edges ? shaders::kFFVariantEdgeFlags : 0u),
                             specFor(u, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? core::ffLegacyPointSize(st.pointSize) : 0, polygons)};
-            if (edges) key.spec[kSpecEdgePass] = pass.mode == core::PolygonMode::Line ? 1 : 2;
+            if (pass.edges) key.spec[kSpecEdgePass] = pass.mode == core::PolygonMode::Line ? 1 : 2;
             if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
             if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
-            VkPipeline p = VK_NULL_HANDLE;
-            LOCKSTEP_TRY(pipeline(key, p));
-            recs.push_back({i, p, gpu, list, edges, offset, texSet, bias ? st.polygonOffsetUnits : 0.0f, bias ? st.polygonOffsetFactor : 0.0f, pass.name});
+            LOCKSTEP_TRY(pipeline(key, pass.pipeline));
+        }
+        auto record = [&](const Pass& pass, uint32_t first, uint32_t count) {
+            recs.push_back({i, pass.pipeline, gpu, list, pass.edges, offset, texSet, pass.bias ? st.polygonOffsetUnits : 0.0f,
+                            pass.bias ? st.polygonOffsetFactor : 0.0f, pass.name, first, count});
+        };
+        if (perPrimitive && passes.size() > 1) {
+            for (uint32_t t = 0; t + 3 <= uint32_t(list->second.indices.size()); t += 3)
+                for (const Pass& pass : passes) record(pass, t, 3);
+        } else {
+            for (const Pass& pass : passes) record(pass, 0, UINT32_MAX);
         }
     }
 
@@ -1241,9 +1298,10 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
             vkCmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
         }
         log("vkCmdBindIndexBuffer(UINT32)");
-        const uint32_t count = r.edges ? r.edges->count : uint32_t(r.list->second.indices.size());
-        vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
-        log("vkCmdDrawIndexed(" + std::to_string(count) + ", 1, 0, 0, 0)");
+        const uint32_t all = r.edges ? r.edges->count : uint32_t(r.list->second.indices.size());
+        const uint32_t count = r.count == UINT32_MAX ? all : r.count;
+        vkCmdDrawIndexed(cmd, count, 1, r.first, 0, 0);
+        log("vkCmdDrawIndexed(" + std::to_string(count) + ", 1, " + std::to_string(r.first) + ", 0, 0)");
     }
     vkCmdEndRenderPass(cmd);
     log("vkCmdEndRenderPass()");

@@ -6,7 +6,8 @@ namespace lockstep::backend_vk {
 bool isLineTopology(Topology t) { return t == Topology::LineList || t == Topology::LineStrip; }
 bool isPointTopology(Topology t) { return t == Topology::PointList; }
 
-PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedPath) {
+PrimitiveList convertPrimitives(const core::Mesh& mesh, const SplitRules& rules) {
+    const bool flat = rules.flat, indexedPath = rules.indexedPath;
     using core::Prim;
     std::vector<std::uint32_t> s;  // the vertex sequence GL sees
     const std::size_t n = mesh.vertexCount();
@@ -33,9 +34,19 @@ PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedP
     };
     // One GL quad (v0 v1 v2 v3 in GL's order); `last` is GL's provoking vertex, which is v3 for
     // GL_QUADS and the quad strip's 2i+3 (passed as v2 there).
+    // Whether quad number q (of GL_QUADS or of a strip) is in a chunk on the pipeline path.
+    auto pipeline = [&](std::size_t q, bool stripQuad) {
+        const std::size_t c = q / (stripQuad ? kStripQuadsPerChunk : kQuadsPerChunk);
+        return c < rules.pipelineChunks.size() && rules.pipelineChunks[c];
+    };
     auto quad = [&](std::size_t v0, std::size_t v1, std::size_t v2, std::size_t v3, bool stripQuad) {
         cycle = {v0, v1, v2, v3};
-        if (!flat && !indexedPath && stripQuad) {  // draw module order: (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3)
+        const bool piped = pipeline(stripQuad ? v0 / 2 : v0 / 4, stripQuad);
+        if (piped && stripQuad) {  // draw_decompose_tmp.h: (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3)
+            tri(v3, v0, v2); tri(v0, v1, v2);
+        } else if (piped) {        // draw_decompose_tmp.h: (0, 1, 3), (1, 2, 3)
+            tri(v0, v1, v3); tri(v1, v2, v3);
+        } else if (!flat && !indexedPath && stripQuad) {  // draw module order: (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3)
             tri(v3, v0, v2); tri(v0, v1, v2);
         } else if (!flat && !indexedPath) {
             tri(v0, v1, v2); tri(v0, v2, v3);
@@ -58,8 +69,16 @@ PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedP
         }
         break;
     case Prim::Triangles: out.topology = Topology::TriangleList; o.assign(s.begin(), s.begin() + (n / 3) * 3); break;
-    case Prim::TriangleStrip: out.topology = Topology::TriangleStrip; if (n >= 3) o = s; break;
-    case Prim::TriangleFan: out.topology = Topology::TriangleFan; if (n >= 3) o = s; break;
+    case Prim::TriangleStrip:
+        if (!rules.asList) { out.topology = Topology::TriangleStrip; if (n >= 3) o = s; break; }
+        out.topology = Topology::TriangleList;  // draw_decompose_tmp.h, last vertex provoking
+        for (std::size_t i = 0; i + 2 < n; ++i) tri(i + (i & 1), i + 1 - (i & 1), i + 2);
+        break;
+    case Prim::TriangleFan:
+        if (!rules.asList) { out.topology = Topology::TriangleFan; if (n >= 3) o = s; break; }
+        out.topology = Topology::TriangleList;
+        for (std::size_t i = 0; i + 2 < n; ++i) tri(0, i + 1, i + 2);
+        break;
     case Prim::Quads:
         out.topology = Topology::TriangleList;
         for (std::size_t i = 0; i + 3 < n; i += 4) quad(i, i + 1, i + 2, i + 3, false);

@@ -11,6 +11,7 @@
 //                  the others as (2i, 2i+1, 2i+3), (2i+2, 2i, 2i+3) (measured on llvmpipe)
 //   polygon     -> (i+1, i+2, 0): GL's provoking vertex for polygons is the first one
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -30,8 +31,30 @@ struct PrimitiveList {
     std::vector<std::uint8_t> internalEdges;
 };
 
-// `indexedPath`: GL submits with indices (glDrawElements / glArrayElement / indexed buffer objects).
-PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedPath);
+// How llvmpipe's draw module treats the draw, which decides how GL_QUADS / GL_QUAD_STRIP are split:
+struct SplitRules {
+    bool flat = false;         // GL_FLAT (any constant-interpolated input)
+    bool indexedPath = false;  // GL submits with indices (glDrawElements / indexed buffer objects)
+    // Per chunk of the draw (kQuadsPerChunk quads of GL_QUADS, kStripQuadsPerChunk of a strip):
+    // true when the chunk takes the draw module's pipeline path (a vertex of the chunk outside
+    // the clip volume, or an unfilled polygon mode), where quads split along v1-v3 and quad strips
+    // use the pipeline's triangle order. Empty: no chunk does.
+    std::vector<bool> pipelineChunks;
+    // Strips and fans as triangle lists in the draw module's decomposition order (for draws that
+    // are recorded one primitive at a time).
+    bool asList = false;
+};
+constexpr std::size_t kQuadsPerChunk = 1024;       // draw_pt_vsplit: 4096 vertices of GL_QUADS per segment
+constexpr std::size_t kStripQuadsPerChunk = 2047;  // 4096 vertices of a quad strip (segments share 2)
+
+PrimitiveList convertPrimitives(const core::Mesh& mesh, const SplitRules& rules);
+// The old entry point: no chunk on the pipeline path, native strips and fans.
+inline PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedPath) {
+    SplitRules r;
+    r.flat = flat;
+    r.indexedPath = indexedPath;
+    return convertPrimitives(mesh, r);
+}
 
 bool isLineTopology(Topology t);
 bool isPointTopology(Topology t);

@@ -76,8 +76,9 @@ void main() {
     vec4 c = gl_FrontFacing ? vFront : vBack;
 #else
     // ff_fragment_shader.cpp get_gl_Color: with lighting off and no per-vertex colours Mesa's
-    // fragment program uses the current colour (a uniform, unclamped), not the interpolated one.
-    vec4 c = kCurrentColor ? u.color : vFront;
+    // fragment program uses the current colour (a uniform), not the interpolated one. GL clamps
+    // that colour to [0, 1] before the texture environment (a glColor of 1.6 modulates like 1).
+    vec4 c = kCurrentColor ? clamp(u.color, 0.0, 1.0) : vFront;
 #endif
 #ifdef FF_TEXTURED
     {

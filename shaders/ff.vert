@@ -140,10 +140,11 @@ vec4 shade(const int i, const int side, const bool hasAtt, const float att, cons
 void light(const int i, const int kind, const vec3 n, const vec4 eye, inout vec4 dots, inout vec4 col0, inout vec4 bfc0) {
     const bool positional = (kind & kPositional) != 0;
     precise vec3 VP;
-    precise float dist = 0.0;
+    precise float dist = 0.0, dd = 0.0;
     if (positional) {
         VP = u.lights[i].position.xyz - eye.xyz;   // SUB
-        dist = inversesqrt(dp3(VP, VP));           // DP3, RSQ
+        dd = dp3(VP, VP);                          // DP3
+        dist = inversesqrt(dd);                    // RSQ
         VP = VP * dist;                            // MUL
     } else {
         VP = u.lights[i].position.xyz;
@@ -160,7 +161,11 @@ void light(const int i, const int kind, const vec3 n, const vec4 eye, inout vec4
         hasAtt = true;
     }
     if ((kind & kAttenuated) != 0 && positional) {
-        precise float dy = 1.0 / dist;             // RCP dist.yz
+        // RCP dist.yz of the RSQ above: Mesa's program is not exact NIR, so nir_opt_algebraic's
+        // inexact rule frcp(frsq(a)) -> fsqrt(a) rewrites it (gallivm does not lower fsqrt), and
+        // llvmpipe computes the distance as sqrt(VP.VP). `precise` blocks that rule here, so the
+        // shader writes the sqrt itself (1 LSB at rare pixels of attenuated lights otherwise).
+        precise float dy = sqrt(dd);
         precise float dx = dist * dy;              // MUL dist.xz, dist.y
         precise float dz = dy * dy;
         precise float d = dp3(u.lights[i].attenuation.xyz, vec3(dx, dy, dz));  // DP3
