@@ -1155,6 +1155,8 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         float biasUnits, biasFactor;
         const char* pass;
         uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
+        bool wideViewport;              // recorded under `viewport` instead of the frame's
+        VkViewport viewport;
     };
     std::vector<Recorded> recs;
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
@@ -1174,7 +1176,26 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         // Different front and back modes: GL rasterises the primitives in order, each in its
         // facing's mode; one pipeline has one mode, so each primitive is recorded on its own.
         const bool perPrimitive = polygonMesh && st.polygonFront != st.polygonBack;
-        const core::FFUniforms u = core::ffUniforms(frame, d);
+        core::FFUniforms u = core::ffUniforms(frame, d);
+        // Wide GL points reach past a viewport smaller than the target (GL's viewport does not
+        // scissor; a point is clipped by its centre only). lavapipe cuts every primitive at the
+        // Vulkan viewport (llvmpipe's setup clips to it whenever point_size_per_vertex is set, as
+        // lavapipe always sets it), so such draws get a viewport covering viewport and target,
+        // and ff.vert places the point square through it (rasterViewport).
+        bool wideViewport = false;
+        VkViewport drawViewport{};
+        {
+            const core::Viewport v = frame.effectiveViewport();
+            const bool covers = v.x <= 0 && v.y <= 0 && v.x + v.width >= frame.width && v.y + v.height >= frame.height;
+            if (mode == core::Prim::Points && core::ffLegacyPointSize(st.pointSize) > 1 && !covers) {
+                const int x0 = std::min(v.x, 0), y0 = std::min(v.y, 0);
+                const int x1 = std::max(v.x + v.width, frame.width), y1 = std::max(v.y + v.height, frame.height);
+                drawViewport = {float(x0), float(y0), float(x1 - x0), float(y1 - y0), float(frame.depthNear), float(frame.depthFar)};
+                const float hw = float(x1 - x0) * 0.5f, hh = float(y1 - y0) * 0.5f;
+                u.rasterViewport = glm::vec4(float(x0) + hw, float(y0) + hh, hw, hh);
+                wideViewport = true;
+            }
+        }
         SplitRules rules;
         rules.flat = flat;
         rules.indexedPath = indexedPath;
@@ -1221,7 +1242,7 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         }
         auto record = [&](const Pass& pass, uint32_t first, uint32_t count) {
             recs.push_back({i, pass.pipeline, gpu, list, pass.edges, offset, texSet, pass.bias ? st.polygonOffsetUnits : 0.0f,
-                            pass.bias ? st.polygonOffsetFactor : 0.0f, pass.name, first, count});
+                            pass.bias ? st.polygonOffsetFactor : 0.0f, pass.name, first, count, wideViewport, drawViewport});
         };
         if (perPrimitive && passes.size() > 1) {
             for (uint32_t t = 0; t + 3 <= uint32_t(list->second.indices.size()); t += 3)
@@ -1300,8 +1321,19 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         log("vkCmdBindIndexBuffer(UINT32)");
         const uint32_t all = r.edges ? r.edges->count : uint32_t(r.list->second.indices.size());
         const uint32_t count = r.count == UINT32_MAX ? all : r.count;
+        if (r.wideViewport) {
+            vkCmdSetViewport(cmd, 0, 1, &r.viewport);
+            std::ostringstream os;
+            os << "vkCmdSetViewport(" << r.viewport.x << ", " << r.viewport.y << ", " << r.viewport.width << ", " << r.viewport.height
+               << ", ...) (wide points: GL does not cut them at its viewport)";
+            log(os.str());
+        }
         vkCmdDrawIndexed(cmd, count, 1, r.first, 0, 0);
         log("vkCmdDrawIndexed(" + std::to_string(count) + ", 1, " + std::to_string(r.first) + ", 0, 0)");
+        if (r.wideViewport) {
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            log("vkCmdSetViewport(frame viewport)");
+        }
     }
     vkCmdEndRenderPass(cmd);
     log("vkCmdEndRenderPass()");

@@ -142,6 +142,7 @@ FFUniforms ffUniforms(const Frame& frame, const Draw& draw, const DrawMatrices& 
     const Viewport vp = frame.effectiveViewport();
     const float hw = float(vp.width) * 0.5f, hh = float(vp.height) * 0.5f;  // Mesa's _mesa_get_viewport_xform
     u.viewport = glm::vec4(float(vp.x) + hw, float(vp.y) + hh, hw, hh);
+    u.rasterViewport = u.viewport;
 
     int flags = 0;
     if (st.lighting) flags |= kFFLighting;

@@ -61,6 +61,8 @@ struct FFUniforms {
     glm::vec4 color;              // glColor when lighting is off and the mesh has no colours
     glm::mat4 texMatrix;          // GL_TEXTURE matrix (Frame::textureMatrix evaluated like Mesa's stack)
     glm::vec4 viewport;           // viewport transform: xy translate, zw scale (window = ndc * scale + translate)
+    glm::vec4 rasterViewport;     // the same for the Vulkan viewport the draw is recorded with (= viewport unless
+                                  // backend_vk widens it so wide points reach past GL's viewport, see vk_backend.cpp)
     FFLight lights[kFFMaxLights]; // enabled lights, compacted, in GL index order
 };
 

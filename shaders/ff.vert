@@ -212,7 +212,11 @@ vec4 legacyPoint(vec4 clip) {
     else if ((n & 1) != 0) p0 = (fx >> 8) - (n - 1) / 2;
     else p0 = ((fx + 128) >> 8) - n / 2;
     vec2 centre = vec2(p0) + 0.5 * float(n);                  // edges on pixel boundaries, centres inside
-    precise vec2 back = (centre - u.viewport.xy) / u.viewport.zw * clip.w;
+    // Back to clip space through the Vulkan viewport of the draw: GL does not cut a wide point at
+    // the edge of its viewport, lavapipe cuts every primitive at the Vulkan one, so backend_vk
+    // records wide points under a viewport that covers the target (rasterViewport) and the square
+    // lands on the same pixels.
+    precise vec2 back = (centre - u.rasterViewport.xy) / u.rasterViewport.zw * clip.w;
     return vec4(back, clip.zw);
 }
 

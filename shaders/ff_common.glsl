@@ -20,6 +20,7 @@ layout(std140, set = 0, binding = 0) uniform FFBlock {
     vec4 color;
     mat4 texMatrix;    // GL_TEXTURE matrix
     vec4 viewport;     // xy translate, zw scale: window = ndc * scale + translate
+    vec4 rasterViewport;  // the same for the Vulkan viewport of the draw (wider for wide points, see legacyPoint)
     FFLight lights[8];
 } u;
 
