@@ -158,7 +158,7 @@ struct Gen {
     }
 
     Json material() {
-        Json m;
+        Json m = Json::object();
         if (r.chance(0.3)) m["ambientAndDiffuse"] = color(r);
         else {
             if (r.chance(0.8)) m["ambient"] = color(r);
