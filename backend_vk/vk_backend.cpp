@@ -80,7 +80,8 @@ struct PipelineKey {
     bool depthBias;
     unsigned variant;  // shaders::FFVariant bits: which ff.vert / ff.frag modules
     SpecData spec;
-    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec); }
+    bool clipViewport = false;  // ff.vert's FF_CLIP_VIEWPORT module (wide lines under a widened viewport)
+    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec, clipViewport); }
     bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
 };
 
@@ -198,6 +199,8 @@ struct VkBackend::Impl {
     uint32_t texturePoolUsed = 0;
     float maxPointSize = 1.0f, minLineWidth = 1.0f, maxLineWidth = 1.0f;
     VkShaderModule vert[shaders::kFFVariantCount] = {}, frag[shaders::kFFVariantCount] = {};  // by FFVariant bits
+    VkShaderModule vertClip[shaders::kFFClipVariantCount] = {};                              // FF_CLIP_VIEWPORT
+    float maxViewport[2] = {0, 0}, viewportBounds[2] = {0, 0};
     int positionForm = 0;  // ff.vert specialisation constant 0
 
     // target, recreated on size change
@@ -333,6 +336,7 @@ struct VkBackend::Impl {
             if (textureSetLayout) vkDestroyDescriptorSetLayout(device, textureSetLayout, nullptr);
             for (VkShaderModule m : vert) if (m) vkDestroyShaderModule(device, m, nullptr);
             for (VkShaderModule m : frag) if (m) vkDestroyShaderModule(device, m, nullptr);
+            for (VkShaderModule m : vertClip) if (m) vkDestroyShaderModule(device, m, nullptr);
             if (descriptorPool) vkDestroyDescriptorPool(device, descriptorPool, nullptr);
             if (pipelineLayout) vkDestroyPipelineLayout(device, pipelineLayout, nullptr);
             if (setLayout) vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
@@ -477,6 +481,11 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     if (!f2.features.largePoints) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks the largePoints feature (glPointSize)");
     if (!f2.features.wideLines) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks the wideLines feature (glLineWidth)");
     if (!f2.features.fillModeNonSolid) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks fillModeNonSolid (glPolygonMode)");
+    if (!f2.features.shaderClipDistance) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks shaderClipDistance (wide lines at GL's viewport)");
+    maxViewport[0] = float(props.limits.maxViewportDimensions[0]);
+    maxViewport[1] = float(props.limits.maxViewportDimensions[1]);
+    viewportBounds[0] = props.limits.viewportBoundsRange[0];
+    viewportBounds[1] = props.limits.viewportBoundsRange[1];
     maxPointSize = props.limits.pointSizeRange[1];
     minLineWidth = props.limits.lineWidthRange[0];
     maxLineWidth = props.limits.lineWidthRange[1];
@@ -503,6 +512,7 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     on.features.largePoints = VK_TRUE;
     on.features.wideLines = VK_TRUE;
     on.features.fillModeNonSolid = VK_TRUE;
+    on.features.shaderClipDistance = VK_TRUE;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     qci.queueFamilyIndex = queueFamily;
@@ -633,6 +643,7 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
         LOCKSTEP_TRY(module(shaders::ffVertSpirv(v), vert[v]));
         LOCKSTEP_TRY(module(shaders::ffFragSpirv(v), frag[v]));
     }
+    for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v), vertClip[v]));
     if (const char* env = std::getenv("LOCKSTEP_VK_POSITION_FORM")) positionForm = std::atoi(env);  // experiments only
     const std::uint8_t white[4] = {255, 255, 255, 255};
     LOCKSTEP_TRY(uploadTexture(1, 1, white, dummyTexture));
@@ -940,7 +951,7 @@ Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vert[key.variant];
+    stages[0].module = key.clipViewport ? vertClip[key.variant % shaders::kFFClipVariantCount] : vert[key.variant];
     stages[0].pName = "main";
     stages[0].pSpecializationInfo = &vSpec;
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -1182,12 +1193,28 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         // Vulkan viewport (llvmpipe's setup clips to it whenever point_size_per_vertex is set, as
         // lavapipe always sets it), so such draws get a viewport covering viewport and target,
         // and ff.vert places the point square through it (rasterViewport).
-        bool wideViewport = false;
+        bool wideViewport = false, clipViewport = false;
         VkViewport drawViewport{};
         {
             const core::Viewport v = frame.effectiveViewport();
             const bool covers = v.x <= 0 && v.y <= 0 && v.x + v.width >= frame.width && v.y + v.height >= frame.height;
-            if (mode == core::Prim::Points && core::ffLegacyPointSize(st.pointSize) > 1 && !covers) {
+            const bool wideLines = (mode == core::Prim::Lines || mode == core::Prim::LineStrip || mode == core::Prim::LineLoop) && st.lineWidth > 1.0f;
+            if (wideLines && !covers) {
+                // 2^k times GL's viewport around the same centre (k >= 1 per axis, the least that
+                // covers the target): scaling clip x, y by 2^-k is exact, so are the window coordinates.
+                const float hw = float(v.width) * 0.5f, hh = float(v.height) * 0.5f;
+                const float cx = float(v.x) + hw, cy = float(v.y) + hh;
+                float sx = 2.0f, sy = 2.0f;
+                while (sx < 65536.0f && (cx - sx * hw > 0.0f || cx + sx * hw < float(frame.width))) sx *= 2.0f;
+                while (sy < 65536.0f && (cy - sy * hh > 0.0f || cy + sy * hh < float(frame.height))) sy *= 2.0f;
+                const VkViewport w{cx - sx * hw, cy - sy * hh, 2.0f * sx * hw, 2.0f * sy * hh, float(frame.depthNear), float(frame.depthFar)};
+                if (w.width <= maxViewport[0] && w.height <= maxViewport[1] && w.x >= viewportBounds[0] && w.y >= viewportBounds[0] &&
+                    w.x + w.width <= viewportBounds[1] && w.y + w.height <= viewportBounds[1]) {
+                    drawViewport = w;
+                    u.rasterViewport = glm::vec4(cx, cy, sx * hw, sy * hh);
+                    wideViewport = clipViewport = true;
+                }
+            } else if (mode == core::Prim::Points && core::ffLegacyPointSize(st.pointSize) > 1 && !covers) {
                 const int x0 = std::min(v.x, 0), y0 = std::min(v.y, 0);
                 const int x1 = std::max(v.x + v.width, frame.width), y1 = std::max(v.y + v.height, frame.height);
                 drawViewport = {float(x0), float(y0), float(x1 - x0), float(y1 - y0), float(frame.depthNear), float(frame.depthFar)};
@@ -1236,6 +1263,7 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
                             pass.mode, lineRaster ? st.lineWidth : 1.0f, pass.bias, variantFor(u, d) | (pass.edges ? shaders::kFFVariantEdgeFlags : 0u),
                             specFor(u, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? core::ffLegacyPointSize(st.pointSize) : 0, polygons)};
             if (pass.edges) key.spec[kSpecEdgePass] = pass.mode == core::PolygonMode::Line ? 1 : 2;
+            key.clipViewport = clipViewport;
             if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
             if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
             LOCKSTEP_TRY(pipeline(key, pass.pipeline));

@@ -39,5 +39,35 @@ foreach(src ${LOCKSTEP_SHADERS})
   endforeach()
 endforeach()
 
+# ff.vert variants 0..7 once more with FF_CLIP_VIEWPORT: wide lines under a widened Vulkan
+# viewport, clipped at GL's by gl_ClipDistance (see ff.vert and backend_vk's drawFrame).
+foreach(variant RANGE 7)
+  set(defines -DFF_CLIP_VIEWPORT=1)
+  math(EXPR flat "${variant} & 1")
+  math(EXPR twoSide "${variant} & 2")
+  math(EXPR textured "${variant} & 4")
+  if(flat)
+    list(APPEND defines -DFF_FLAT=1)
+  endif()
+  if(twoSide)
+    list(APPEND defines -DFF_TWO_SIDE=1)
+  endif()
+  if(textured)
+    list(APPEND defines -DFF_TEXTURED=1)
+  endif()
+  set(name ff_vert_clip_${variant})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 ${defines} --vn ${name}
+            --depfile ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
+            -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/ff.vert
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ff.vert ${CMAKE_CURRENT_SOURCE_DIR}/ff_common.glsl
+    DEPFILE ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
+    COMMENT "glslangValidator ff.vert (clip-viewport variant ${variant})"
+    VERBATIM)
+  list(APPEND generated ${out})
+endforeach()
+
 add_library(lockstep_shaders STATIC shaders.cpp ${generated})
 target_include_directories(lockstep_shaders PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -71,7 +71,17 @@ layout(constant_id = 21) const bool kTexMatrix = false;    // texture matrix not
 layout(constant_id = 22) const int kPointSize = 0;         // > 0: legacy GL point of this integer size
 layout(constant_id = 23) const bool kPolygonPoints = false; // the points are glPolygonMode(GL_POINT) vertices
 
+#ifdef FF_CLIP_VIEWPORT
+// Wide lines reach past GL's viewport (GL clips the segment, then draws its full width, and does
+// not scissor), while lavapipe cuts every primitive at the Vulkan viewport. backend_vk records them
+// under a Vulkan viewport 2^k times GL's around the same centre (rasterViewport), so x and y are
+// scaled by 2^-k here, which is exact, and the window coordinates come out bit for bit the same;
+// the segment is clipped at GL's view volume by four clip distances equal to the draw module's
+// plane distances (w - x, w + x, w - y, w + y), so the clipped endpoints are the same too.
+out gl_PerVertex { vec4 gl_Position; float gl_PointSize; float gl_ClipDistance[4]; };
+#else
 out gl_PerVertex { vec4 gl_Position; float gl_PointSize; };
+#endif
 
 // DP3 / DP4 as NIR lowers Mesa's exact fdot: products from the last component down, summed in that order.
 float dp3(vec3 a, vec3 b) {
@@ -258,6 +268,13 @@ void main() {
         gl_Position = pos;
         gl_PointSize = 1.0;
     }
+#ifdef FF_CLIP_VIEWPORT
+    gl_ClipDistance[0] = pos.w - pos.x;
+    gl_ClipDistance[1] = pos.x + pos.w;
+    gl_ClipDistance[2] = pos.w - pos.y;
+    gl_ClipDistance[3] = pos.y + pos.w;
+    gl_Position = vec4(pos.xy * (u.viewport.zw / u.rasterViewport.zw), pos.zw);
+#endif
 #ifdef FF_EDGE_FLAGS
     vCorner = inCorner;
     vInternal = inInternal;

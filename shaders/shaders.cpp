@@ -35,6 +35,14 @@
 #include "ff_vert_13.h"
 #include "ff_vert_14.h"
 #include "ff_vert_15.h"
+#include "ff_vert_clip_0.h"
+#include "ff_vert_clip_1.h"
+#include "ff_vert_clip_2.h"
+#include "ff_vert_clip_3.h"
+#include "ff_vert_clip_4.h"
+#include "ff_vert_clip_5.h"
+#include "ff_vert_clip_6.h"
+#include "ff_vert_clip_7.h"
 
 namespace lockstep::shaders {
 
@@ -56,6 +64,13 @@ SpirvBlob ffFragSpirv(unsigned variant) {
         LOCKSTEP_BLOB(ff_frag_8), LOCKSTEP_BLOB(ff_frag_9), LOCKSTEP_BLOB(ff_frag_10), LOCKSTEP_BLOB(ff_frag_11),
         LOCKSTEP_BLOB(ff_frag_12), LOCKSTEP_BLOB(ff_frag_13), LOCKSTEP_BLOB(ff_frag_14), LOCKSTEP_BLOB(ff_frag_15)};
     return blobs[variant % kFFVariantCount];
+}
+
+SpirvBlob ffVertClipSpirv(unsigned variant) {
+    static const SpirvBlob blobs[kFFClipVariantCount] = {
+        LOCKSTEP_BLOB(ff_vert_clip_0), LOCKSTEP_BLOB(ff_vert_clip_1), LOCKSTEP_BLOB(ff_vert_clip_2), LOCKSTEP_BLOB(ff_vert_clip_3),
+        LOCKSTEP_BLOB(ff_vert_clip_4), LOCKSTEP_BLOB(ff_vert_clip_5), LOCKSTEP_BLOB(ff_vert_clip_6), LOCKSTEP_BLOB(ff_vert_clip_7)};
+    return blobs[variant % kFFClipVariantCount];
 }
 
 }  // namespace lockstep::shaders

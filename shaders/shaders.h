@@ -21,6 +21,10 @@ enum FFVariant : unsigned {
 constexpr unsigned kFFVariantCount = 16;
 
 SpirvBlob ffVertSpirv(unsigned variant);  // ff.vert: Mesa's fixed-function vertex program (ffvertex_prog.c)
-SpirvBlob ffFragSpirv(unsigned variant);  // ff.frag: colour select, texture environment, 8-bit alpha test
+SpirvBlob ffFragSpirv(unsigned variant);
+// ff.vert with FF_CLIP_VIEWPORT for variants 0..7 (no edge flags): wide lines drawn under a
+// Vulkan viewport wider than GL's by a power of two, clipped at GL's viewport by gl_ClipDistance.
+constexpr unsigned kFFClipVariantCount = 8;
+SpirvBlob ffVertClipSpirv(unsigned variant);  // ff.frag: colour select, texture environment, 8-bit alpha test
 
 }  // namespace lockstep::shaders
