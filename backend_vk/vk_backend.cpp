@@ -1089,6 +1089,28 @@ static unsigned variantFor(const core::FFUniforms& u, const core::Draw& d) {
     return v;
 }
 
+static bool isLineMode(core::Prim m) { return m == core::Prim::Lines || m == core::Prim::LineStrip || m == core::Prim::LineLoop; }
+
+// A vertex's clip position as ff.vert computes gl_Position (MUL + 3 MAD by columns, unfused).
+static glm::vec4 clipPosition(const core::FFUniforms& u, const glm::vec4& v) {
+    glm::vec4 t = u.mvp[0] * v.x;
+    t = v.y * u.mvp[1] + t;
+    t = v.z * u.mvp[2] + t;
+    t = v.w * u.mvp[3] + t;
+    return t;
+}
+
+// The draw module's clip mask (no guard band): x > w, x + w < 0, the same for y and z.
+static bool outsideClipVolume(const glm::vec4& t) {
+    return t.x > t.w || t.x + t.w < 0.0f || t.y > t.w || t.y + t.w < 0.0f || t.z > t.w || t.z + t.w < 0.0f;
+}
+
+static bool anyOutsideClipVolume(const core::Mesh& mesh, const core::FFUniforms& u) {
+    for (std::size_t k = 0; k < mesh.vertexCount(); k++)
+        if (outsideClipVolume(clipPosition(u, mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]]))) return true;
+    return false;
+}
+
 // Which chunks of a GL_QUADS / GL_QUAD_STRIP draw llvmpipe's draw module sends down its pipeline
 // path (draw_pt_fetch_shade_pipeline_llvm.c): all of them with an unfilled polygon mode; else a
 // chunk whose vertices include one outside the clip volume (the vertex shader's clip mask: x > w,
@@ -1102,14 +1124,7 @@ static std::vector<bool> pipelineChunks(const core::Mesh& mesh, const core::FFUn
     const std::size_t perChunk = strip ? kStripQuadsPerChunk : kQuadsPerChunk;
     std::vector<bool> chunks((quads + perChunk - 1) / perChunk, unfilled);
     if (unfilled || indexedPath) return chunks;
-    auto outside = [&](std::size_t k) {
-        const glm::vec4 v = mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]];
-        glm::vec4 t = u.mvp[0] * v.x;
-        t = v.y * u.mvp[1] + t;
-        t = v.z * u.mvp[2] + t;
-        t = v.w * u.mvp[3] + t;
-        return t.x > t.w || t.x + t.w < 0.0f || t.y > t.w || t.y + t.w < 0.0f || t.z > t.w || t.z + t.w < 0.0f;
-    };
+    auto outside = [&](std::size_t k) { return outsideClipVolume(clipPosition(u, mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]])); };
     for (std::size_t c = 0; c < chunks.size(); c++) {
         // the chunk's vertices: quads c*perChunk .. ; a strip's chunks share their two edge vertices
         const std::size_t first = strip ? c * perChunk * 2 : c * perChunk * 4;
@@ -1198,7 +1213,7 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         {
             const core::Viewport v = frame.effectiveViewport();
             const bool covers = v.x <= 0 && v.y <= 0 && v.x + v.width >= frame.width && v.y + v.height >= frame.height;
-            const bool wideLines = (mode == core::Prim::Lines || mode == core::Prim::LineStrip || mode == core::Prim::LineLoop) && st.lineWidth > 1.0f;
+            const bool wideLines = isLineMode(mode) && st.lineWidth > 1.0f;
             if (wideLines && !covers) {
                 // 2^k times GL's viewport around the same centre (k >= 1 per axis, the least that
                 // covers the target): scaling clip x, y by 2^-k is exact, so are the window coordinates.
@@ -1214,6 +1229,10 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
                     u.rasterViewport = glm::vec4(cx, cy, sx * hw, sy * hh);
                     wideViewport = clipViewport = true;
                 }
+            } else if (isLineMode(mode) && anyOutsideClipVolume(*d.mesh, u)) {
+                // A line that GL clips: lavapipe would clip it against its guard band (different
+                // endpoints, other pixels); clip distances at GL's view volume give GL's endpoints.
+                clipViewport = true;
             } else if (mode == core::Prim::Points && core::ffLegacyPointSize(st.pointSize) > 1 && !covers) {
                 const int x0 = std::min(v.x, 0), y0 = std::min(v.y, 0);
                 const int x1 = std::max(v.x + v.width, frame.width), y1 = std::max(v.y + v.height, frame.height);
