@@ -207,7 +207,12 @@ int runAgreement(const AgreementArgs& a) {
     }
     md << "| **all** |";
     for (const auto& c : columns) md << " **" << cellText(totals[c]) << "** |";
-    md << "\n\n## Cases that are not bit-exact\n\n";
+    md << "\n";
+    // The narrative half (what the differential fuzzer found, how each class was fixed, what
+    // cannot be emulated) is kept beside this file and included as it is.
+    const std::string notes = (std::filesystem::path(a.out).parent_path() / "agreement-fuzzing.md").string();
+    if (std::ifstream in{notes}) md << "\n" << in.rdbuf();
+    md << "\n## Cases that are not bit-exact\n\n";
     if (details.empty()) md << "None.\n";
     for (const auto& d : details) md << d << "\n";
     std::filesystem::remove_all(tmp);

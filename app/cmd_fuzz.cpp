@@ -36,6 +36,7 @@ namespace {
 
 using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
+constexpr std::uint64_t kFramesPerBackend = 48;  // frames before a job starts fresh backends
 
 struct FuzzArgs {
     std::uint64_t seed = 1;
@@ -170,9 +171,25 @@ int runJob(const FuzzArgs& a, int job, int jobs, Tally& t) {
     const auto start = Clock::now();
     const double budget = a.count ? 1e18 : (a.seconds > 0 ? a.seconds : 60.0);
     auto lastProgress = start;
+    std::uint64_t sinceFresh = 0;
     for (std::uint64_t i = std::uint64_t(job); a.count == 0 || i < a.count; i += std::uint64_t(jobs)) {
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
         if (elapsed >= budget) break;
+        // Every frame brings new meshes, textures and pipeline keys, which both backends cache for
+        // the life of the backend: start fresh ones now and then so a long run stays flat in memory.
+        if (++sinceFresh > kFramesPerBackend) {
+            sinceFresh = 1;
+            p.vk.reset();
+            p.gl.reset();
+            if (core::Status s = backend_gl::createGlBackend(driver, p.gl); !s) {
+                std::fprintf(stderr, "lockstep fuzz: GL backend: %s\n", s.message().c_str());
+                return kFailure;
+            }
+            if (core::Status s = backend_vk::createVkBackend({}, p.vk); !s) {
+                std::fprintf(stderr, "lockstep fuzz: Vulkan backend: %s\n", s.message().c_str());
+                return kFailure;
+            }
+        }
         core::fuzz::Generated g = core::fuzz::generateCase(a.seed, i, a.modelShare);
         const Outcome o = runCase(p, g.doc);
         t.frames++;

@@ -1270,8 +1270,12 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         for (Pass& pass : passes) {
             const bool pointRaster = points || (polygons && pass.mode == core::PolygonMode::Point);
             const bool lineRaster = lines || (polygons && pass.mode == core::PolygonMode::Line);
-            // GL offsets polygons only, by the mode they are rasterised in.
-            pass.bias = polygons && ((pass.mode == core::PolygonMode::Fill && st.polygonOffsetFill) ||
+            // GL offsets polygons only, by the mode they are rasterised in. But llvmpipe (Mesa 22.3)
+            // offsets every filled triangle of a draw that does not need the draw module's pipeline
+            // once any of the three enables is on: st/mesa hands it offset_units/scale whenever
+            // one is, and its triangle setup applies them without looking at offset_tri.
+            const bool anyOffset = st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint;
+            pass.bias = polygons && ((pass.mode == core::PolygonMode::Fill && (unfilled ? st.polygonOffsetFill : anyOffset)) ||
                                      (pass.mode == core::PolygonMode::Line && st.polygonOffsetLine) ||
                                      (pass.mode == core::PolygonMode::Point && st.polygonOffsetPoint));
             // GL's edge flags: the diagonals of split quads and polygons are not drawn in GL_LINE and

@@ -252,7 +252,11 @@ FFUniforms ffUniforms(const Frame& frame, const Draw& draw, const DrawMatrices& 
                 cosCutoff = std::cos(float(double(l.spotCutoff) * M_PI / 180.0));
                 if (cosCutoff < 0.0f) cosCutoff = 0.0f;
             }
+            // compute_light_positions normalises the stored direction (NORMALIZE_3FV) and then
+            // normalises the result once more; eyeLight() gives the first normalisation. The second
+            // moves a unit vector by an ulp now and then (1 LSB at rare pixels without it).
             glm::vec3 sd = el.spotDirection;
+            if (eyeSpace) sd = normalize3(sd);
             if (!eyeSpace) {  // TRANSFORM_NORMAL(dir, modelview), then normalised (directional spots only)
                 const Mat4& m = dm.modelview;
                 sd = normalize3(glm::vec3(sd.x * m[0][0] + sd.y * m[0][1] + sd.z * m[0][2],
