@@ -1243,7 +1243,12 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
             }
         }
         SplitRules rules;
-        rules.flat = flat;
+        // llvmpipe's glDrawArrays quad split looks at whether the fragment shader has a constant
+        // (flat) input, not at glShadeModel: Mesa's fixed-function fragment program reads no colour
+        // with GL_REPLACE, nor with lighting off and no colour array (it takes the current colour
+        // as a constant), so those flat draws split like smooth ones.
+        const bool readsColour = !(d.texture && d.texEnv == core::TexEnv::Replace) && (st.lighting || !d.mesh->colors.empty());
+        rules.flat = flat && readsColour;
         rules.indexedPath = indexedPath;
         rules.asList = perPrimitive;
         if (mode == core::Prim::Quads || mode == core::Prim::QuadStrip) rules.pipelineChunks = pipelineChunks(*d.mesh, u, indexedPath, unfilled);
