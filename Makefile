@@ -1,11 +1,13 @@
 # Lockstep: the two commands of the README.
 #   make demo   installs what is missing, builds, renders the desk fan on GL and Vulkan, compares
 #   make test   installs what is missing, builds, runs every test with ctest
+#   make install  builds the command and installs it as $(PREFIX)/bin/lockstep (PREFIX=/usr/local)
 BUILD ?= build
 JOBS ?= 2
+PREFIX ?= /usr/local
 export XDG_RUNTIME_DIR ?= $(CURDIR)/$(BUILD)/xdg-runtime
 
-.PHONY: demo test build deps bench clean
+.PHONY: demo test build build-lockstep install deps bench clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -17,11 +19,19 @@ build: deps $(BUILD)/CMakeCache.txt
 	@mkdir -p $(XDG_RUNTIME_DIR) && chmod 700 $(XDG_RUNTIME_DIR)
 	cmake --build $(BUILD) -j$(JOBS)
 
-demo: build
+# Only the command (not the tests and benchmarks): what the demo and install need.
+build-lockstep: deps $(BUILD)/CMakeCache.txt
+	@mkdir -p $(XDG_RUNTIME_DIR) && chmod 700 $(XDG_RUNTIME_DIR)
+	cmake --build $(BUILD) -j$(JOBS) --target lockstep
+
+demo: build-lockstep
 	$(BUILD)/app/lockstep render --out out/demo
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 300
+
+install: build-lockstep
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 bench: build
 	./scripts/bench.sh $(BUILD) docs/bench.md
