@@ -11,6 +11,7 @@ endif()
 
 option(LOCKSTEP_TESTS "Build the tests" ON)
 option(LOCKSTEP_BENCH "Build the benchmarks" ON)
+option(LOCKSTEP_VIEWER "Build `lockstep view` (GLFW window, GL via EGL/X11, Vulkan swapchain)" ON)
 option(LOCKSTEP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 # Warnings on everywhere; no FMA contraction so that core's float math rounds like Mesa's.

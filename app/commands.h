@@ -13,5 +13,6 @@ void addConform(CLI::App& app, int& result);  // conform, lint, report
 void addAgreement(CLI::App& app, int& result);
 void addExport(CLI::App& app, int& result);
 void addContactSheet(CLI::App& app, int& result);
+void addView(CLI::App& app, int& result);  // only with LOCKSTEP_VIEWER
 
 }  // namespace lockstep::app

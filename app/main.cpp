@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
     lockstep::app::addAgreement(app, result);
     lockstep::app::addExport(app, result);
     lockstep::app::addContactSheet(app, result);
+#ifdef LOCKSTEP_VIEWER
+    lockstep::app::addView(app, result);
+#endif
     app.set_version_flag("--version", std::string("lockstep ") + LOCKSTEP_VERSION);
     // A first word that is neither an option nor a command: say so (CLI11 would only say that a
     // subcommand is required).

@@ -169,7 +169,16 @@ private:
     std::vector<unsigned char> dummy_;
 };
 
-// --- EGL surfaceless ------------------------------------------------------------------------------
+GlWindowTarget& pendingWindow() {
+    static GlWindowTarget t;
+    return t;
+}
+GlContext*& liveWindowContext() {
+    static GlContext* c = nullptr;
+    return c;
+}
+
+// --- EGL surfaceless, or on an X11 window ------------------------------------------------------------------------------
 
 class EglContext final : public GlContext {
 public:
@@ -187,6 +196,9 @@ public:
         LOCKSTEP_TRY(sym(libs.gl, L, "eglDestroyContext", destroyContext_));
         LOCKSTEP_TRY(sym(libs.gl, L, "eglMakeCurrent", makeCurrent_));
         LOCKSTEP_TRY(sym(libs.gl, L, "eglGetCurrentContext", currentContext_));
+        window_ = pendingWindow();
+        pendingWindow() = {};
+        if (window_.x11Display) return initWindow(L, libs);
 
         // Display: surfaceless platform when the client extension is there, else the default display.
         const char* clientExt = queryString_(EGL_NO_DISPLAY, EGL_EXTENSIONS);
@@ -235,17 +247,72 @@ public:
             if (currentContext_() == ctx_) makeCurrent_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
             destroyContext_(dpy_, ctx_);
         }
+        if (surface_ != EGL_NO_SURFACE) destroySurface_(dpy_, surface_);
+        if (liveWindowContext() == this) liveWindowContext() = nullptr;
     }
     Status makeCurrent() override {
         if (currentContext_() == ctx_) return {};
-        if (!makeCurrent_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_))
-            return Status::error("backend_gl: EGL: eglMakeCurrent(EGL_NO_SURFACE) failed: " + eglError());
+        if (!makeCurrent_(dpy_, surface_, surface_, ctx_))
+            return Status::error(std::string("backend_gl: EGL: eglMakeCurrent(") + (surface_ == EGL_NO_SURFACE ? "EGL_NO_SURFACE" : "window surface") +
+                                 ") failed: " + eglError());
         return {};
     }
+    Status swapBuffers() override {
+        if (surface_ == EGL_NO_SURFACE) return GlContext::swapBuffers();
+        if (!swap_(dpy_, surface_)) return Status::error("backend_gl: EGL: eglSwapBuffers failed: " + eglError());
+        return {};
+    }
+    std::string windowInfo() const override { return info_; }
     void* proc(const char* name) const override { return reinterpret_cast<void*>(getProc_(name)); }
     void* glu() const override { return glu_; }
 
 private:
+    // The §1 set-up on an X11 window: pixel format, context, make current, swap interval.
+    Status initWindow(const char* L, const Loaded& libs) {
+        (void)libs;
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglCreateWindowSurface", createWindowSurface_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglDestroySurface", destroySurface_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglSwapBuffers", swap_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglSwapInterval", swapInterval_));
+        LOCKSTEP_TRY(sym(libs.gl, L, "eglGetConfigAttrib", getConfigAttrib_));
+        const char* clientExt = queryString_(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+        if (!hasWord(clientExt, "EGL_EXT_platform_x11") && !hasWord(clientExt, "EGL_KHR_platform_x11"))
+            return Status::error("backend_gl: EGL: neither EGL_EXT_platform_x11 nor EGL_KHR_platform_x11 is offered; cannot draw into an X11 window");
+        auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(getProc_("eglGetPlatformDisplayEXT"));
+        if (!getPlatformDisplay) return Status::error("backend_gl: EGL: eglGetPlatformDisplayEXT not found");
+        dpy_ = getPlatformDisplay(EGL_PLATFORM_X11_KHR, window_.x11Display, nullptr);
+        if (dpy_ == EGL_NO_DISPLAY || !initialize_(dpy_, &major_, &minor_))
+            return Status::error("backend_gl: EGL: X11 display: eglInitialize failed: " + eglError());
+        if (!bindApi_(EGL_OPENGL_API)) return Status::error("backend_gl: EGL: eglBindAPI(EGL_OPENGL_API) failed: " + eglError());
+        // §1: window-drawable, GL-capable, RGBA8, 24-bit depth, 8-bit stencil (EGL window surfaces are double-buffered).
+        const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8,
+                                  EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 0, EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8, EGL_NONE};
+        EGLConfig config = nullptr;
+        EGLint count = 0;
+        if (!chooseConfig_(dpy_, attribs, &config, 1, &count) || count < 1)
+            return Status::error("backend_gl: EGL: no window config with RGBA8, 24-bit depth and 8-bit stencil: " + eglError());
+        const EGLint surfAttribs[] = {EGL_RENDER_BUFFER, EGL_BACK_BUFFER, EGL_NONE};
+        surface_ = createWindowSurface_(dpy_, config, EGLNativeWindowType(window_.x11Window), surfAttribs);
+        if (surface_ == EGL_NO_SURFACE) return Status::error("backend_gl: EGL: eglCreateWindowSurface failed: " + eglError());
+        const EGLint none[] = {EGL_NONE};
+        ctx_ = createContext_(dpy_, config, EGL_NO_CONTEXT, none);  // no attributes: the compatibility profile
+        if (ctx_ == EGL_NO_CONTEXT) return Status::error("backend_gl: EGL: eglCreateContext (window, desktop GL) failed: " + eglError());
+        LOCKSTEP_TRY(makeCurrent());
+        const bool swapOk = swapInterval_(dpy_, 1);
+        EGLint v[8] = {};
+        const EGLint names[] = {EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE, EGL_DEPTH_SIZE, EGL_STENCIL_SIZE,
+                                EGL_MIN_SWAP_INTERVAL, EGL_MAX_SWAP_INTERVAL};
+        for (int i = 0; i < 8; i++) getConfigAttrib_(dpy_, config, names[i], &v[i]);
+        char b[512];
+        std::snprintf(b, sizeof b,
+                      "EGL %d.%d (X11 platform)\nEGL vendor %s\nEGL client APIs %s\npixel format R%dG%dB%dA%d, depth %d, stencil %d, double-buffered\n"
+                      "swap interval 1 %s (config allows %d..%d)\n",
+                      int(major_), int(minor_), queryString_(dpy_, EGL_VENDOR), queryString_(dpy_, EGL_CLIENT_APIS), v[0], v[1], v[2], v[3],
+                      v[4], v[5], swapOk ? "set" : "refused", v[6], v[7]);
+        info_ = b;
+        liveWindowContext() = this;
+        return {};
+    }
     std::string eglError() const {
         char b[32];
         std::snprintf(b, sizeof b, "EGL error 0x%04X", unsigned(getError_()));
@@ -262,6 +329,14 @@ private:
     decltype(&::eglDestroyContext) destroyContext_ = nullptr;
     decltype(&::eglMakeCurrent) makeCurrent_ = nullptr;
     decltype(&::eglGetCurrentContext) currentContext_ = nullptr;
+    decltype(&::eglCreateWindowSurface) createWindowSurface_ = nullptr;
+    decltype(&::eglDestroySurface) destroySurface_ = nullptr;
+    decltype(&::eglSwapBuffers) swap_ = nullptr;
+    decltype(&::eglSwapInterval) swapInterval_ = nullptr;
+    decltype(&::eglGetConfigAttrib) getConfigAttrib_ = nullptr;
+    GlWindowTarget window_;
+    EGLSurface surface_ = EGL_NO_SURFACE;
+    std::string info_;
     void* glu_ = nullptr;
     EGLDisplay dpy_ = EGL_NO_DISPLAY;
     EGLContext ctx_ = EGL_NO_CONTEXT;
@@ -269,6 +344,9 @@ private:
 };
 
 }  // namespace
+
+void setGlWindowTarget(const GlWindowTarget& target) { pendingWindow() = target; }
+GlContext* glWindowContext() { return liveWindowContext(); }
 
 Status createGlContext(GlDriver driver, std::unique_ptr<GlContext>& out) {
     Loaded libs;

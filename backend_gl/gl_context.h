@@ -1,4 +1,4 @@
-// backend_gl/gl_context.h — GL contexts without a window: OSMesa, or EGL surfaceless.
+// backend_gl/gl_context.h — GL contexts: OSMesa, EGL surfaceless, or EGL on an X11 window.
 //
 // One GL implementation per process. libGLU.so.1 is linked against glvnd's libOpenGL.so.0, while
 // libOSMesa.so.8 exports its own gl* symbols; GLU's gl* references are bound once, when GLU is
@@ -14,8 +14,17 @@
 // the display is initialised). The environment is set before loading, process-wide:
 //   softpipe: GALLIUM_DRIVER=softpipe;  zink: MESA_LOADER_DRIVER_OVERRIDE=zink, LIBGL_ALWAYS_SOFTWARE=1.
 // (setenv is not thread-safe: create the first GL backend before starting other threads.)
+//
+// Window contexts (`lockstep view --backend gl`, see gl_window.h): after setGlWindowTarget(), the
+// next EGL context the process creates is made on the X11 platform display
+// (eglGetPlatformDisplayEXT(EGL_PLATFORM_X11_KHR)) with a window surface of the manual's §1
+// pixel format (window-drawable, OpenGL, double-buffered RGBA8, 24-bit depth, 8-bit stencil),
+// made current with that surface, and eglSwapInterval(1) is asked for. It is still the 'egl'
+// driver (libEGL.so.1 + glvnd), so the one-library-per-process rule is unchanged; the backend's
+// FBO is blitted to the window's back buffer by gl_window.cpp.
 #pragma once
 #include <memory>
+#include <string>
 
 #include "backend_gl/gl_backend.h"
 #include "core/status.h"
@@ -31,7 +40,22 @@ public:
     virtual void* proc(const char* name) const = 0;
     // dlopen handle of libGLU.so.1, bound to this context's implementation.
     virtual void* glu() const = 0;
+    // Window contexts only: eglSwapBuffers; an error for the offscreen kinds.
+    virtual core::Status swapBuffers() { return core::Status::error("backend_gl: swapBuffers on a context without a window"); }
+    // Window contexts only: what the §1 set-up got, one "name value" per line (EGL version,
+    // vendor, client APIs, the config's sizes, swap interval); empty for the offscreen kinds.
+    virtual std::string windowInfo() const { return {}; }
 };
+
+struct GlWindowTarget {
+    void* x11Display = nullptr;      // Display*
+    unsigned long x11Window = 0;     // Window (an XID)
+};
+// The window the next EGL context is created for (cleared when that context is made). Not
+// thread-safe; call it before createGlBackend(GlDriver::Egl).
+void setGlWindowTarget(const GlWindowTarget& target);
+// The live window context of the process (the last one made), or null.
+GlContext* glWindowContext();
 
 // Loads the driver's libraries (once per process), creates a context and makes it current.
 core::Status createGlContext(GlDriver driver, std::unique_ptr<GlContext>& out);

@@ -1,0 +1,308 @@
+// app/cmd_view.cpp — `lockstep view`: the model in a window, on GL, Vulkan or both side by side.
+//
+//   gl     a GLFW window (GLFW_NO_API) given the manual's §1 GL set-up through EGL on X11
+//          (backend_gl/gl_window.h); backend_gl draws each Frame and its FBO is blitted to the
+//          window and swapped.
+//   vk     backend_vk draws each Frame offscreen; the read-back picture is copied into a Vulkan
+//          swapchain image of the window and presented (backend_vk/vk_swapchain.h).
+//   split  both backends draw the same Frame offscreen (GL on --gl-driver, default osmesa); the
+//          window shows GL | Vulkan | difference heat map through the Vulkan swapchain, with the
+//          frame's agreement and worst pixel in the title (and on stdout in scripted runs).
+// The state the keys and scripts change lives in app/viewer/view_state.h (window-free, tested).
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/commands.h"
+#include "app/viewer/script.h"
+#include "app/viewer/view_state.h"
+#include "backend_gl/gl_backend.h"
+#include "backend_gl/gl_window.h"
+#include "backend_vk/vk_backend.h"
+#include "backend_vk/vk_swapchain.h"
+#include "core/image.h"
+#include "core/io/load.h"
+
+// From glfw3native.h (which drags in Xrandr headers, and Xlib's `#define Status int`): the X11
+// handles of a GLFW window, with Xlib's own typedefs.
+typedef struct _XDisplay Display;
+typedef unsigned long Window;
+extern "C" {
+Display* glfwGetX11Display(void);
+Window glfwGetX11Window(GLFWwindow* window);
+}
+
+namespace lockstep::app {
+
+namespace {
+
+using viewer::ViewState;
+
+struct ViewArgs {
+    std::string model = "desk-fan";
+    std::string backend = "gl";
+    std::string size = "640x480";
+    std::string glDriver = "osmesa";  // split only
+    std::string script;
+    std::string screenshot;
+    int frames = 0;
+    bool keys = false;
+};
+
+int fail(int code, const std::string& msg) {
+    std::fprintf(stderr, "lockstep view: %s\n", msg.c_str());
+    return code;
+}
+
+std::string keyName(int key) {
+    if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, char('A' + key - GLFW_KEY_A));
+    if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) return std::string(1, char('0' + key - GLFW_KEY_0));
+    if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return "F" + std::to_string(key - GLFW_KEY_F1 + 1);
+    switch (key) {
+        case GLFW_KEY_SPACE: return "Space";
+        case GLFW_KEY_PERIOD: return "Period";
+        case GLFW_KEY_MINUS: return "Minus";
+        case GLFW_KEY_EQUAL: return "Equal";
+        case GLFW_KEY_BACKSPACE: return "Backspace";
+        case GLFW_KEY_HOME: return "Home";
+        case GLFW_KEY_LEFT: return "Left";
+        case GLFW_KEY_RIGHT: return "Right";
+        case GLFW_KEY_UP: return "Up";
+        case GLFW_KEY_DOWN: return "Down";
+        case GLFW_KEY_PAGE_UP: return "PageUp";
+        case GLFW_KEY_PAGE_DOWN: return "PageDown";
+        case GLFW_KEY_ESCAPE: return "Escape";
+        default: return "";
+    }
+}
+
+// GL | VK | heat map of the largest channel difference: black = equal, 1 LSB already bright blue,
+// then cyan, yellow, red at >= 128 LSB (log scale).
+constexpr int kGap = 4;
+core::Image composite(const core::Image& gl, const core::Image& vk) {
+    const int w = gl.width, h = gl.height;
+    core::Image out;
+    out.resize(3 * w + 2 * kGap, h);
+    std::fill(out.rgba.begin(), out.rgba.end(), std::uint8_t(64));
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            const std::size_t i = (std::size_t(y) * w + x) * 4;
+            auto put = [&](int panel, const std::uint8_t* c) {
+                std::uint8_t* d = &out.rgba[(std::size_t(y) * out.width + panel * (w + kGap) + x) * 4];
+                d[0] = c[0], d[1] = c[1], d[2] = c[2], d[3] = 255;
+            };
+            put(0, &gl.rgba[i]);
+            put(1, &vk.rgba[i]);
+            int dmax = 0;
+            for (int c = 0; c < 4; c++) dmax = std::max(dmax, std::abs(int(gl.rgba[i + c]) - int(vk.rgba[i + c])));
+            std::uint8_t heat[3] = {0, 0, 0};
+            if (dmax > 0) {
+                const double t = std::min(1.0, std::log2(double(dmax)) / 7.0);  // 1 LSB: 0, 128 LSB: 1
+                const double r = std::clamp(t * 3 - 1, 0.0, 1.0), g = std::clamp(t < 0.67 ? t * 3 : 3 - t * 3, 0.0, 1.0);
+                heat[0] = std::uint8_t(64 + 191 * r);
+                heat[1] = std::uint8_t(64 + 191 * g);
+                heat[2] = std::uint8_t(255 * (1 - r));
+            }
+            put(2, heat);
+        }
+    return out;
+}
+
+// The split view's numbers for one frame: what differs and the worst pixel.
+std::string agreement(const core::Image& gl, const core::Image& vk) {
+    const core::Comparison c = core::compare(gl, vk, core::Tolerance{});
+    int worst = 0, wx = -1, wy = -1;
+    for (int y = 0; y < gl.height; y++)
+        for (int x = 0; x < gl.width; x++) {
+            const std::size_t i = (std::size_t(y) * gl.width + x) * 4;
+            int d = 0;
+            for (int k = 0; k < 4; k++) d = std::max(d, std::abs(int(gl.rgba[i + k]) - int(vk.rgba[i + k])));
+            if (d > worst) worst = d, wx = x, wy = y;
+        }
+    char b[256];
+    if (worst == 0)
+        std::snprintf(b, sizeof b, "colour exact, depth %s (%zu px differ)", c.depthExact() ? "exact" : "differs", c.depthPixelsDiffering);
+    else
+        std::snprintf(b, sizeof b, "colour: %zu px differ, max %d LSB, worst pixel (%d,%d); depth %zu px differ", c.colorPixelsDiffering, worst,
+                      wx, wy, c.depthPixelsDiffering);
+    return b;
+}
+
+bool parseSize(const std::string& s, int& w, int& h) {
+    int n = 0;
+    if (std::sscanf(s.c_str(), "%dx%d%n", &w, &h, &n) != 2 || n != int(s.size())) return false;
+    return w >= 16 && h >= 16 && w <= 4096 && h <= 4096;
+}
+
+struct Input {
+    ViewState* st = nullptr;
+    bool dragging = false;
+    double lastX = 0, lastY = 0;
+    bool screenshot = false, quit = false;
+};
+
+void onKey(GLFWwindow* win, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+    auto* in = static_cast<Input*>(glfwGetWindowUserPointer(win));
+    const std::string name = keyName(key);
+    if (name.empty()) return;
+    if (name == "Escape") { in->quit = true; return; }
+    if (name == "F12") { in->screenshot = action == GLFW_PRESS; return; }
+    if ((mods & GLFW_MOD_CONTROL) && in->st->key("Ctrl+" + name)) return;
+    in->st->key(name);
+}
+
+void onButton(GLFWwindow* win, int button, int action, int) {
+    auto* in = static_cast<Input*>(glfwGetWindowUserPointer(win));
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    in->dragging = action == GLFW_PRESS;
+    glfwGetCursorPos(win, &in->lastX, &in->lastY);
+}
+
+void onCursor(GLFWwindow* win, double x, double y) {
+    auto* in = static_cast<Input*>(glfwGetWindowUserPointer(win));
+    if (!in->dragging) return;
+    const double dx = x - in->lastX, dy = y - in->lastY;
+    in->lastX = x, in->lastY = y;
+    // Drag right: the camera goes round the target to the left; drag down: over the top.
+    in->st->camera.orbit(-dx * 0.3, {0, 1, 0}, in->st->target);
+    in->st->camera.orbit(-dy * 0.3, glm::normalize(glm::cross(in->st->camera.forward(), in->st->camera.up())), in->st->target);
+}
+
+void onScroll(GLFWwindow* win, double, double dy) {
+    auto* in = static_cast<Input*>(glfwGetWindowUserPointer(win));
+    in->st->camera.move(viewer::Frame3::Own, {0, 0, -dy * in->st->moveStep()});
+}
+
+int run(const ViewArgs& a) {
+    int w = 0, h = 0;
+    if (!parseSize(a.size, w, h)) return fail(kBadInput, "--size '" + a.size + "': expected WxH with 16..4096, e.g. 640x480");
+    if (a.backend != "gl" && a.backend != "vk" && a.backend != "split") return fail(kBadInput, "--backend '" + a.backend + "': expected gl, vk or split");
+    if (a.frames < 0) return fail(kBadInput, "--frames must be >= 0");
+    backend_gl::GlDriver driver;
+    if (!backend_gl::parseGlDriver(a.glDriver, driver))
+        return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
+    core::Scene scene;
+    if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
+    ViewState st(scene);
+    if (a.keys) {
+        for (const auto& b : st.bindings()) std::printf("  %-18s %s\n", b.key.c_str(), b.what.c_str());
+        return kOk;
+    }
+    viewer::Script script;
+    if (!a.script.empty())
+        if (core::Status s = viewer::loadScript(a.script, scene, script); !s) return fail(kBadInput, s.message());
+    const bool scripted = !a.script.empty() || a.frames > 0;
+    const int frames = a.frames > 0 ? a.frames : (!a.script.empty() ? script.lastFrame() + 1 : 0);
+
+    // --- window (no GL from GLFW: the contexts are backend_gl's and backend_vk's) ---
+    if (!glfwInit()) return fail(kFailure, "cannot open a window (glfwInit failed; is DISPLAY set? e.g. `Xvfb :99 & export DISPLAY=:99`)");
+    struct Terminate { ~Terminate() { glfwTerminate(); } } terminate;
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    const bool split = a.backend == "split";
+    const int winW = split ? 3 * w + 2 * kGap : w;
+    GLFWwindow* win = glfwCreateWindow(winW, h, ("lockstep view " + scene.name).c_str(), nullptr, nullptr);
+    if (!win) return fail(kFailure, "glfwCreateWindow failed");
+    Input input;
+    input.st = &st;
+    glfwSetWindowUserPointer(win, &input);
+    glfwSetKeyCallback(win, onKey);
+    glfwSetMouseButtonCallback(win, onButton);
+    glfwSetCursorPosCallback(win, onCursor);
+    glfwSetScrollCallback(win, onScroll);
+    void* xdpy = glfwGetX11Display();
+    const unsigned long xwin = glfwGetX11Window(win);
+
+    std::unique_ptr<backend_gl::GlBackend> gl;
+    std::unique_ptr<backend_gl::GlWindow> glWin;
+    std::unique_ptr<backend_vk::VkBackend> vk;
+    std::unique_ptr<backend_vk::VkPresenter> presenter;
+    if (a.backend == "gl") {
+        if (core::Status s = backend_gl::GlWindow::create({xdpy, xwin}, glWin, gl); !s) return fail(kFailure, "GL window: " + s.message());
+        std::printf("%s", glWin->info().c_str());
+    } else {
+        if (split)
+            if (core::Status s = backend_gl::createGlBackend(driver, gl); !s) return fail(kFailure, "GL backend: " + s.message());
+        if (core::Status s = backend_vk::createVkBackend({}, vk); !s) return fail(kFailure, "Vulkan backend: " + s.message());
+        if (core::Status s = backend_vk::VkPresenter::create(xdpy, xwin, presenter); !s) return fail(kFailure, "Vulkan window: " + s.message());
+    }
+    for (core::Backend* b : {static_cast<core::Backend*>(gl.get()), static_cast<core::Backend*>(vk.get())})
+        if (b) std::printf("%s: %s | %s | %s\n", std::string(b->name()).c_str(), b->device().driver.c_str(), b->device().renderer.c_str(),
+                           b->device().api.c_str());
+    if (presenter) std::printf("%s", presenter->info().c_str());
+
+    // --- the loop: script lines, frame, draw, present, screenshots ---
+    auto last = std::chrono::steady_clock::now();
+    int shotCount = 0;
+    for (int k = 0; !glfwWindowShouldClose(win) && !input.quit && (!scripted || k < frames); k++) {
+        glfwPollEvents();
+        std::vector<std::string> shots;
+        bool quit = false;
+        if (core::Status s = viewer::applyFrame(script, k, st, shots, quit); !s) return fail(kBadInput, s.message());
+        if (scripted && k == frames - 1 && !a.screenshot.empty()) shots.push_back(a.screenshot);
+        if (input.screenshot) shots.push_back("lockstep-view-" + std::to_string(++shotCount) + ".png"), input.screenshot = false;
+
+        int fbW = 0, fbH = 0;
+        glfwGetFramebufferSize(win, &fbW, &fbH);
+        const int fw = split ? (fbW - 2 * kGap) / 3 : fbW;
+        if (fw <= 0 || fbH <= 0) {  // minimised: wait for the window to come back
+            if (!scripted) glfwWaitEventsTimeout(0.2);
+            k--;
+            if (scripted) break;
+            continue;
+        }
+        const core::Frame frame = st.frame(fw, fbH);
+        core::Image shot, glImg, vkImg;
+        const bool wantShot = !shots.empty();
+        std::string title = "lockstep view " + a.backend + "  " + st.status();
+        if (a.backend == "gl") {
+            if (core::Status s = gl->draw(frame); !s) return fail(kFailure, "GL: " + s.message());
+            if (core::Status s = glWin->present(fw, fbH, wantShot ? &shot : nullptr); !s) return fail(kFailure, s.message());
+        } else {
+            core::Image pic;
+            if (core::Status s = vk->render(frame, vkImg); !s) return fail(kFailure, "Vulkan: " + s.message());
+            if (split) {
+                if (core::Status s = gl->render(frame, glImg); !s) return fail(kFailure, "GL: " + s.message());
+                pic = composite(glImg, vkImg);
+                const std::string agree = agreement(glImg, vkImg);
+                title += "  |  GL | VK | diff: " + agree;
+                if (scripted) std::printf("frame %d: %s\n", k, agree.c_str());
+            }
+            bool presented = false;
+            if (core::Status s = presenter->present(split ? pic : vkImg, fbW, fbH, wantShot ? &shot : nullptr, presented); !s)
+                return fail(kFailure, s.message());
+        }
+        for (const std::string& path : shots) {
+            if (core::Status s = core::writeColorPng(shot, path); !s) return fail(kFailure, s.message());
+            std::printf("screenshot %s (%dx%d, frame %d)\n", path.c_str(), shot.width, shot.height, k);
+        }
+        glfwSetWindowTitle(win, title.c_str());
+        if (quit) break;
+        const auto now = std::chrono::steady_clock::now();
+        st.advance(scripted ? ViewState::kStep : std::chrono::duration<double>(now - last).count());
+        last = now;
+    }
+    return kOk;
+}
+
+}  // namespace
+
+void addView(CLI::App& app, int& result) {
+    auto args = std::make_shared<ViewArgs>();
+    CLI::App* cmd = app.add_subcommand("view", "Show a model in a window on GL, Vulkan or both (split), and drive it with keys, mouse or a script");
+    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`) or a .gltf/.glb/.3ds file")->capture_default_str();
+    cmd->add_option("--backend", args->backend, "gl (GL window), vk (Vulkan swapchain) or split (GL | VK | difference)")->capture_default_str();
+    cmd->add_option("--size", args->size, "size of each picture WxH (split: the window is three of them wide)")->capture_default_str();
+    cmd->add_option("--gl-driver", args->glDriver, "split: the offscreen GL driver (osmesa, softpipe, egl, zink)")->capture_default_str();
+    cmd->add_option("--frames", args->frames, "draw N frames with a fixed 1/30 s clock, then exit");
+    cmd->add_option("--script", args->script, "timed keys, control values and camera moves (see app/viewer/script.h)");
+    cmd->add_option("--screenshot", args->screenshot, "write the window's last frame as PNG (scripted runs)");
+    cmd->add_flag("--keys", args->keys, "print the key bindings for the model and exit");
+    cmd->callback([args, &result] { result = run(*args); });
+}
+
+}  // namespace lockstep::app

@@ -1,0 +1,92 @@
+// app/viewer/view_state.h — everything `lockstep view` controls, without a window.
+//
+// The window code (cmd_view.cpp) turns GLFW events into key names and calls key() / hold();
+// scripts (script.h) call the same functions; frame() builds the Frame both backends draw.
+// Nothing here includes a GL, Vulkan or window header, so the tests drive it directly.
+//
+// Frame = core::evaluate(scene, time, controls, w, h), then the viewer's changes:
+//   projection  perspective: gluPerspective(fovy, w/h, near, far) of the scene's camera;
+//               ortho: glOrtho(-h*a, h*a, -h, h, near, far) with h = tan(fovy/2) * distance to target;
+//               zs: the manual's perspective with the eye at z = Zs (Zs = distance to the target):
+//               glOrtho(-h*a, h*a, -h, h, 0, Zs); glMultMatrixd(P), P = {1,0,0,0, 0,1,0,0, 0,0,1,-1/Zs, 0,0,0,1},
+//               h = tan(fovy/2) * Zs / 2 (the target plane keeps its size);
+//   view        glLoadMatrixd(C), the camera matrix (camera.h); lights the scene fixes in the world
+//               are specified under it (or, with lightBeforeLookAt, under the identity: they
+//               then move with the camera), and blended draws are sorted again for the new eye;
+//   state       lighting, each light, local viewer, two-sided, flat/smooth, culling, normalize
+//               and transparency forced on or off for every draw when the user toggled them.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/viewer/camera.h"
+#include "core/frame.h"
+#include "core/scene.h"
+
+namespace lockstep::app::viewer {
+
+enum class Projection { Perspective, Ortho, Zs };
+const char* projectionName(Projection p);  // "perspective", "ortho", "zs"
+
+// One viewer key binding, for the help text, README and the tests.
+struct Binding {
+    std::string key;   // "J", "Ctrl+J", "Space", "1".."8", "F2" ...
+    std::string what;  // "turn left about the camera's own y axis"
+};
+
+class ViewState {
+public:
+    explicit ViewState(core::Scene scene);
+
+    const core::Scene& scene() const { return scene_; }
+    core::Frame frame(int width, int height) const;
+
+    // --- time ---
+    double time = 0.0;      // seconds of the model's animation
+    bool playing = true;
+    double speed = 1.0;     // animation time per real second
+    static constexpr double kStep = 1.0 / 30.0;  // one step (and one scripted frame) in seconds
+    void advance(double dt) { if (playing) time += dt * speed; }
+
+    // --- controls ---
+    core::ControlValues controls;  // only the ones the user changed
+    double control(const std::string& name) const;
+    bool setControl(const std::string& name, double v);  // false: no such control (clamped to range)
+
+    // --- camera ---
+    CameraMatrix camera;
+    glm::dvec3 target{0.0};  // the point the camera looked at first (orbit pivot)
+    Projection projection = Projection::Perspective;
+    void resetCamera();
+    double moveStep() const;  // camera shift per key press: 1/20 of the start distance to the target
+    static constexpr double kTurnStep = 5.0;  // degrees per key press
+
+    // --- state toggles (nullopt: as the model says) ---
+    std::optional<bool> lighting, localViewer, twoSide, flat, cull, normalize, transparency;
+    std::array<std::optional<bool>, 8> lightOn;
+    bool lightBeforeLookAt = false;  // tutor: world lights specified before gluLookAt (under identity)
+
+    // A key press (a tap), named as in Binding::key; model control keys move their control by
+    // rate * kStep. Returns false when the key means nothing here.
+    bool key(const std::string& name);
+    // A held key for `dt` seconds (only model control keys and camera keys repeat).
+    bool hold(const std::string& name, double dt);
+    // The model's control keys and the viewer's own keys, in that order.
+    std::vector<Binding> bindings() const;
+
+    // A one-line status for the window title / console.
+    std::string status() const;
+
+private:
+    core::Scene scene_;
+    CameraMatrix start_;
+    double distance_ = 1.0;
+    bool cameraKey(const std::string& name, double amount);
+    bool controlKey(const std::string& name, double dt);
+};
+
+// The viewer's own bindings (without the model's).
+const std::vector<Binding>& viewerBindings();
+
+}  // namespace lockstep::app::viewer

@@ -1,0 +1,369 @@
+// backend_vk/vk_swapchain.cpp — instance, xlib surface, device, swapchain, per-frame upload + present.
+#include "backend_vk/vk_swapchain.h"
+
+#include <vulkan/vulkan.h>
+// VK_KHR_xlib_surface without <X11/Xlib.h> (which #defines Status): Xlib's own typedefs.
+typedef struct _XDisplay Display;
+typedef unsigned long Window;
+typedef unsigned long VisualID;
+#include <vulkan/vulkan_xlib.h>
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include "backend_vk/vk_util.h"
+
+namespace lockstep::backend_vk {
+
+using core::Status;
+
+struct VkPresenter::Impl {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties props{};
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t family = 0;
+    VkQueue queue = VK_NULL_HANDLE;
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkSemaphore acquired = VK_NULL_HANDLE, done = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    VkSurfaceFormatKHR format{};
+    VkSwapchainKHR swapchain = VK_NULL_HANDLE;
+    VkExtent2D extent{0, 0};
+    std::vector<VkImage> images;
+    bool canReadBack = false;
+    // Host-visible buffers: staging (picture -> image) and readback (image -> screenshot).
+    VkBuffer staging = VK_NULL_HANDLE, readback = VK_NULL_HANDLE;
+    VkDeviceMemory stagingMem = VK_NULL_HANDLE, readbackMem = VK_NULL_HANDLE;
+    VkDeviceSize bufferSize = 0;
+    void* stagingPtr = nullptr;
+    void* readbackPtr = nullptr;
+
+    ~Impl() {
+        if (device) vkDeviceWaitIdle(device);
+        freeBuffers();
+        if (swapchain) vkDestroySwapchainKHR(device, swapchain, nullptr);
+        if (fence) vkDestroyFence(device, fence, nullptr);
+        if (acquired) vkDestroySemaphore(device, acquired, nullptr);
+        if (done) vkDestroySemaphore(device, done, nullptr);
+        if (pool) vkDestroyCommandPool(device, pool, nullptr);
+        if (device) vkDestroyDevice(device, nullptr);
+        if (surface) vkDestroySurfaceKHR(instance, surface, nullptr);
+        if (instance) vkDestroyInstance(instance, nullptr);
+    }
+
+    void freeBuffers() {
+        for (auto [b, m] : {std::pair{&staging, &stagingMem}, std::pair{&readback, &readbackMem}}) {
+            if (*b) vkDestroyBuffer(device, *b, nullptr);
+            if (*m) vkFreeMemory(device, *m, nullptr);
+            *b = VK_NULL_HANDLE;
+            *m = VK_NULL_HANDLE;
+        }
+        bufferSize = 0;
+        stagingPtr = readbackPtr = nullptr;
+    }
+
+    Status makeBuffer(VkDeviceSize size, VkBufferUsageFlags usage, VkBuffer& b, VkDeviceMemory& m, void*& ptr) {
+        VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+        bi.size = size;
+        bi.usage = usage;
+        VK_TRY(vkCreateBuffer(device, &bi, nullptr, &b));
+        VkMemoryRequirements req;
+        vkGetBufferMemoryRequirements(device, b, &req);
+        VkPhysicalDeviceMemoryProperties mp;
+        vkGetPhysicalDeviceMemoryProperties(physical, &mp);
+        const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+        uint32_t type = UINT32_MAX;
+        for (uint32_t i = 0; i < mp.memoryTypeCount; i++)
+            if ((req.memoryTypeBits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & want) == want) { type = i; break; }
+        if (type == UINT32_MAX) return Status::error("backend_vk: presenter: no host-visible coherent memory for a buffer");
+        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        ai.allocationSize = req.size;
+        ai.memoryTypeIndex = type;
+        VK_TRY(vkAllocateMemory(device, &ai, nullptr, &m));
+        VK_TRY(vkBindBufferMemory(device, b, m, 0));
+        VK_TRY(vkMapMemory(device, m, 0, size, 0, &ptr));
+        return {};
+    }
+
+    Status ensureBuffers(VkDeviceSize size) {
+        if (size <= bufferSize) return {};
+        freeBuffers();
+        LOCKSTEP_TRY(makeBuffer(size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, staging, stagingMem, stagingPtr));
+        LOCKSTEP_TRY(makeBuffer(size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, readback, readbackMem, readbackPtr));
+        bufferSize = size;
+        return {};
+    }
+
+    // --- swapchain (re)creation: size from the surface, else from the framebuffer ---
+    Status recreate(int fbW, int fbH) {
+        vkDeviceWaitIdle(device);
+        VkSurfaceCapabilitiesKHR caps;
+        VK_TRY(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface, &caps));
+        VkExtent2D e = caps.currentExtent;
+        if (e.width == UINT32_MAX) e = {uint32_t(fbW), uint32_t(fbH)};
+        e.width = std::clamp(e.width, caps.minImageExtent.width, caps.maxImageExtent.width);
+        e.height = std::clamp(e.height, caps.minImageExtent.height, caps.maxImageExtent.height);
+        if (e.width == 0 || e.height == 0) {  // minimised
+            extent = e;
+            return {};
+        }
+        canReadBack = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
+        if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
+            return Status::error("backend_vk: presenter: the surface's images cannot be transfer destinations");
+        VkSwapchainCreateInfoKHR ci{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+        ci.surface = surface;
+        ci.minImageCount = std::max(caps.minImageCount, 2u);
+        if (caps.maxImageCount) ci.minImageCount = std::min(ci.minImageCount, caps.maxImageCount);
+        ci.imageFormat = format.format;
+        ci.imageColorSpace = format.colorSpace;
+        ci.imageExtent = e;
+        ci.imageArrayLayers = 1;
+        ci.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | (canReadBack ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
+        ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+        ci.preTransform = caps.currentTransform;
+        ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
+                                ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
+                                : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
+        ci.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always there; the swap-interval-1 of Vulkan
+        ci.clipped = VK_TRUE;
+        ci.oldSwapchain = swapchain;
+        VkSwapchainKHR next = VK_NULL_HANDLE;
+        VK_TRY(vkCreateSwapchainKHR(device, &ci, nullptr, &next));
+        if (swapchain) vkDestroySwapchainKHR(device, swapchain, nullptr);
+        swapchain = next;
+        uint32_t n = 0;
+        VK_TRY(vkGetSwapchainImagesKHR(device, swapchain, &n, nullptr));
+        images.resize(n);
+        VK_TRY(vkGetSwapchainImagesKHR(device, swapchain, &n, images.data()));
+        extent = e;
+        return {};
+    }
+};
+
+VkPresenter::VkPresenter() : impl_(std::make_unique<Impl>()) {}
+VkPresenter::~VkPresenter() = default;
+
+Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::unique_ptr<VkPresenter>& out) {
+    std::unique_ptr<VkPresenter> p(new VkPresenter);
+    Impl& m = *p->impl_;
+    // --- 1. instance with the surface extensions ---
+    const char* exts[] = {VK_KHR_SURFACE_EXTENSION_NAME, VK_KHR_XLIB_SURFACE_EXTENSION_NAME};
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "lockstep view";
+    app.apiVersion = VK_API_VERSION_1_1;
+    VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    ici.pApplicationInfo = &app;
+    ici.enabledExtensionCount = 2;
+    ici.ppEnabledExtensionNames = exts;
+    VK_TRY(vkCreateInstance(&ici, nullptr, &m.instance));
+    // --- 2. surface of the X11 window ---
+    VkXlibSurfaceCreateInfoKHR sci{VK_STRUCTURE_TYPE_XLIB_SURFACE_CREATE_INFO_KHR};
+    sci.dpy = static_cast<Display*>(x11Display);
+    sci.window = Window(x11Window);
+    VK_TRY(vkCreateXlibSurfaceKHR(m.instance, &sci, nullptr, &m.surface));
+    // --- 3. physical device (llvmpipe first, as VkBackend) and a queue that transfers and presents ---
+    uint32_t n = 0;
+    VK_TRY(vkEnumeratePhysicalDevices(m.instance, &n, nullptr));
+    std::vector<VkPhysicalDevice> devs(n);
+    VK_TRY(vkEnumeratePhysicalDevices(m.instance, &n, devs.data()));
+    std::stable_sort(devs.begin(), devs.end(), [](VkPhysicalDevice a, VkPhysicalDevice b) {
+        VkPhysicalDeviceProperties pa, pb;
+        vkGetPhysicalDeviceProperties(a, &pa);
+        vkGetPhysicalDeviceProperties(b, &pb);
+        return std::strstr(pa.deviceName, "llvmpipe") && !std::strstr(pb.deviceName, "llvmpipe");
+    });
+    for (VkPhysicalDevice d : devs) {
+        uint32_t qn = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, nullptr);
+        std::vector<VkQueueFamilyProperties> q(qn);
+        vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, q.data());
+        for (uint32_t i = 0; i < qn && !m.physical; i++) {
+            VkBool32 present = VK_FALSE;
+            vkGetPhysicalDeviceSurfaceSupportKHR(d, i, m.surface, &present);
+            if (present && (q[i].queueFlags & (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_TRANSFER_BIT))) {
+                m.physical = d;
+                m.family = i;
+            }
+        }
+        if (m.physical) break;
+    }
+    if (!m.physical) return Status::error("backend_vk: presenter: no Vulkan device can present to this X11 window");
+    vkGetPhysicalDeviceProperties(m.physical, &m.props);
+    // --- 4. device with VK_KHR_swapchain ---
+    const float prio = 1.0f;
+    VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    qci.queueFamilyIndex = m.family;
+    qci.queueCount = 1;
+    qci.pQueuePriorities = &prio;
+    const char* devExts[] = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    dci.queueCreateInfoCount = 1;
+    dci.pQueueCreateInfos = &qci;
+    dci.enabledExtensionCount = 1;
+    dci.ppEnabledExtensionNames = devExts;
+    VK_TRY(vkCreateDevice(m.physical, &dci, nullptr, &m.device));
+    vkGetDeviceQueue(m.device, m.family, 0, &m.queue);
+    // --- 5. surface format: UNORM bytes as they are (no sRGB encoding) ---
+    uint32_t fn = 0;
+    VK_TRY(vkGetPhysicalDeviceSurfaceFormatsKHR(m.physical, m.surface, &fn, nullptr));
+    std::vector<VkSurfaceFormatKHR> formats(fn);
+    VK_TRY(vkGetPhysicalDeviceSurfaceFormatsKHR(m.physical, m.surface, &fn, formats.data()));
+    bool found = false;
+    for (VkFormat want : {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM})
+        for (const auto& f : formats)
+            if (!found && f.format == want) { m.format = f; found = true; }
+    if (!found) return Status::error("backend_vk: presenter: the surface offers neither B8G8R8A8_UNORM nor R8G8B8A8_UNORM");
+    // --- 6. command buffer and synchronisation ---
+    VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pci.queueFamilyIndex = m.family;
+    VK_TRY(vkCreateCommandPool(m.device, &pci, nullptr, &m.pool));
+    VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    cai.commandPool = m.pool;
+    cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    cai.commandBufferCount = 1;
+    VK_TRY(vkAllocateCommandBuffers(m.device, &cai, &m.cmd));
+    VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VK_TRY(vkCreateSemaphore(m.device, &sem, nullptr, &m.acquired));
+    VK_TRY(vkCreateSemaphore(m.device, &sem, nullptr, &m.done));
+    VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VK_TRY(vkCreateFence(m.device, &fci, nullptr, &m.fence));
+    out = std::move(p);
+    return {};
+}
+
+namespace {
+void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess, VkAccessFlags dstAccess) {
+    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    b.srcAccessMask = srcAccess;
+    b.dstAccessMask = dstAccess;
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+}  // namespace
+
+Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Image* shot, bool& presented) {
+    Impl& m = *impl_;
+    presented = false;
+    if (fbW <= 0 || fbH <= 0) return {};  // minimised: nothing to show
+    if (!m.swapchain || m.extent.width != uint32_t(fbW) || m.extent.height != uint32_t(fbH)) LOCKSTEP_TRY(m.recreate(fbW, fbH));
+    if (m.extent.width == 0 || m.extent.height == 0) return {};
+    if (shot && !m.canReadBack) return Status::error("backend_vk: presenter: the surface's images cannot be read back (no TRANSFER_SRC usage)");
+
+    uint32_t index = 0;
+    VkResult r = vkAcquireNextImageKHR(m.device, m.swapchain, UINT64_MAX, m.acquired, VK_NULL_HANDLE, &index);
+    if (r == VK_ERROR_OUT_OF_DATE_KHR) {  // resized between our size check and the acquire: next frame
+        LOCKSTEP_TRY(m.recreate(fbW, fbH));
+        return {};
+    }
+    if (r != VK_SUCCESS && r != VK_SUBOPTIMAL_KHR) return vkError("vkAcquireNextImageKHR", r, __FILE__, __LINE__);
+
+    // --- upload: the picture's rows into the staging buffer, in the swapchain's byte order ---
+    const uint32_t w = std::min(uint32_t(pic.width), m.extent.width), h = std::min(uint32_t(pic.height), m.extent.height);
+    LOCKSTEP_TRY(m.ensureBuffers(VkDeviceSize(m.extent.width) * m.extent.height * 4));
+    const bool bgra = m.format.format == VK_FORMAT_B8G8R8A8_UNORM;
+    auto* dst = static_cast<std::uint8_t*>(m.stagingPtr);
+    for (uint32_t y = 0; y < h; y++)
+        for (uint32_t x = 0; x < w; x++) {
+            const std::uint8_t* s = &pic.rgba[(std::size_t(y) * pic.width + x) * 4];
+            std::uint8_t* d = &dst[(std::size_t(y) * w + x) * 4];
+            d[0] = bgra ? s[2] : s[0];
+            d[1] = s[1];
+            d[2] = bgra ? s[0] : s[2];
+            d[3] = 255;
+        }
+
+    VkImage image = m.images[index];
+    VK_TRY(vkResetCommandBuffer(m.cmd, 0));
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_TRY(vkBeginCommandBuffer(m.cmd, &bi));
+    barrier(m.cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
+    if (w < m.extent.width || h < m.extent.height) {
+        const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(m.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
+        barrier(m.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
+                VK_ACCESS_TRANSFER_WRITE_BIT);
+    }
+    VkBufferImageCopy region{};
+    region.bufferRowLength = w;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {w, h, 1};
+    if (w && h) vkCmdCopyBufferToImage(m.cmd, m.staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    if (shot) {
+        barrier(m.cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+        layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        vkCmdCopyImageToBuffer(m.cmd, image, layout, m.readback, 1, &region);
+        VkBufferMemoryBarrier bb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+        bb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        bb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        bb.srcQueueFamilyIndex = bb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        bb.buffer = m.readback;
+        bb.size = VK_WHOLE_SIZE;
+        vkCmdPipelineBarrier(m.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &bb, 0, nullptr);
+    }
+    barrier(m.cmd, image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0);
+    VK_TRY(vkEndCommandBuffer(m.cmd));
+
+    const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.waitSemaphoreCount = 1;
+    si.pWaitSemaphores = &m.acquired;
+    si.pWaitDstStageMask = &waitStage;
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &m.cmd;
+    si.signalSemaphoreCount = 1;
+    si.pSignalSemaphores = &m.done;
+    VK_TRY(vkResetFences(m.device, 1, &m.fence));
+    VK_TRY(vkQueueSubmit(m.queue, 1, &si, m.fence));
+    VK_TRY(vkWaitForFences(m.device, 1, &m.fence, VK_TRUE, UINT64_MAX));
+    if (shot) {
+        shot->resize(int(w), int(h));
+        const auto* src = static_cast<const std::uint8_t*>(m.readbackPtr);
+        for (std::size_t i = 0; i < std::size_t(w) * h; i++) {
+            shot->rgba[i * 4 + 0] = bgra ? src[i * 4 + 2] : src[i * 4 + 0];
+            shot->rgba[i * 4 + 1] = src[i * 4 + 1];
+            shot->rgba[i * 4 + 2] = bgra ? src[i * 4 + 0] : src[i * 4 + 2];
+            shot->rgba[i * 4 + 3] = src[i * 4 + 3];
+        }
+    }
+    VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+    pi.waitSemaphoreCount = 1;
+    pi.pWaitSemaphores = &m.done;
+    pi.swapchainCount = 1;
+    pi.pSwapchains = &m.swapchain;
+    pi.pImageIndices = &index;
+    r = vkQueuePresentKHR(m.queue, &pi);
+    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) {
+        LOCKSTEP_TRY(m.recreate(fbW, fbH));
+    } else if (r != VK_SUCCESS) {
+        return vkError("vkQueuePresentKHR", r, __FILE__, __LINE__);
+    }
+    presented = true;
+    return {};
+}
+
+std::string VkPresenter::info() const {
+    const Impl& m = *impl_;
+    const uint32_t v = m.props.apiVersion, d = m.props.driverVersion;
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "Vulkan device %s\nVulkan API %u.%u.%u\nVulkan driver version 0x%08x\nsurface VK_KHR_xlib_surface, format %s, "
+                  "present mode FIFO, %zu images of %ux%u\n",
+                  m.props.deviceName, VK_API_VERSION_MAJOR(v), VK_API_VERSION_MINOR(v), VK_API_VERSION_PATCH(v), d,
+                  m.format.format == VK_FORMAT_B8G8R8A8_UNORM ? "B8G8R8A8_UNORM" : "R8G8B8A8_UNORM", m.images.size(), m.extent.width,
+                  m.extent.height);
+    return b;
+}
+
+}  // namespace lockstep::backend_vk
