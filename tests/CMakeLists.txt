@@ -41,3 +41,8 @@ foreach(f ${case_files})
   endforeach()
 endforeach()
 add_test(NAME lint.cases COMMAND lockstep lint ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+
+# The viewer's window-free state: camera [C], key bindings, scripts, the Frame it builds.
+add_executable(lockstep_viewer_tests test_camera.cpp test_viewer.cpp)
+target_link_libraries(lockstep_viewer_tests PRIVATE lockstep_viewer lockstep_core GTest::gtest_main)
+gtest_discover_tests(lockstep_viewer_tests TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60)
