@@ -46,3 +46,16 @@ add_test(NAME lint.cases COMMAND lockstep lint ${CMAKE_CURRENT_SOURCE_DIR}/cases
 add_executable(lockstep_viewer_tests test_camera.cpp test_viewer.cpp)
 target_link_libraries(lockstep_viewer_tests PRIVATE lockstep_viewer lockstep_core GTest::gtest_main)
 gtest_discover_tests(lockstep_viewer_tests TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60)
+
+# `lockstep view` in a window under a private Xvfb (test_viewer_xvfb.sh starts and stops it):
+# the window's pictures for gl, vk and split against offscreen renders of the same Frame.
+if(LOCKSTEP_VIEWER)
+  add_executable(lockstep_viewer_window_tests test_viewer_window.cpp)
+  target_link_libraries(lockstep_viewer_window_tests PRIVATE lockstep_viewer lockstep_core lockstep_gl lockstep_vk GTest::gtest_main)
+  target_include_directories(lockstep_viewer_window_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(lockstep_viewer_window_tests PRIVATE LOCKSTEP_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+    LOCKSTEP_BIN="$<TARGET_FILE:lockstep>")
+  add_dependencies(lockstep_viewer_window_tests lockstep)
+  add_test(NAME viewer.window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer_xvfb.sh $<TARGET_FILE:lockstep_viewer_window_tests>)
+  set_tests_properties(viewer.window PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=osmesa;${_env}" TIMEOUT 120)
+endif()

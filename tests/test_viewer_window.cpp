@@ -1,0 +1,126 @@
+// tests/test_viewer_window.cpp — `lockstep view` in a real window (under the Xvfb that
+// test_viewer_xvfb.sh starts): for gl, vk and split, a script moves a control and the camera,
+// the viewer writes the window's picture, and this test renders the same Frame offscreen (the
+// window-free ViewState replays the same script) and holds the window to it exactly (RGB; the
+// window has no alpha channel), as the parity tests do.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app/viewer/script.h"
+#include "app/viewer/view_state.h"
+#include "core/image.h"
+#include "core/models.h"
+#include "tests/backends.h"
+
+namespace lockstep::tests {
+namespace {
+
+using app::viewer::Script;
+using app::viewer::ViewState;
+
+constexpr int kW = 160, kH = 120, kGap = 4;  // kGap: cmd_view.cpp's gap between the split panels
+const char* kScript =
+    "0 time 1.5\n"
+    "0 pause\n"
+    "1 control sweep 75\n"
+    "1 hold Right 0.5\n"          // the sweep control's key, held: clamped at 80
+    "1 turn own y 8\n"
+    "2 turn world y 25\n"
+    "2 move own z -0.4\n"
+    "3 key Ctrl+I\n"              // about the world x axis
+    "3 key F5\n";                 // flat shading
+
+std::string outDir() {
+    const std::string d = std::string(LOCKSTEP_TEST_OUTPUT) + "/viewer";
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+// RGB pixels of `shot` at (x0.., 0..) equal to `ref`'s; returns the count that differ.
+std::size_t rgbDiffering(const core::Image& shot, int x0, const core::Image& ref) {
+    std::size_t n = 0;
+    for (int y = 0; y < ref.height; y++)
+        for (int x = 0; x < ref.width; x++)
+            for (int c = 0; c < 3; c++)
+                if (shot.rgba[(std::size_t(y) * shot.width + x0 + x) * 4 + c] != ref.rgba[(std::size_t(y) * ref.width + x) * 4 + c]) {
+                    n++;
+                    c = 3;
+                }
+    return n;
+}
+
+struct Shots {
+    core::Image shot, gl, vk, unmoved;
+};
+
+void runViewer(const std::string& backend, Shots& r) {
+    ASSERT_TRUE(std::getenv("DISPLAY")) << "run through test_viewer_xvfb.sh, which starts Xvfb";
+    Backends& b = backends();
+    ASSERT_TRUE(b.glStatus.ok()) << b.glStatus.message();
+    ASSERT_TRUE(b.vkStatus.ok()) << b.vkStatus.message();
+    const std::string dir = outDir(), script = dir + "/script.txt", shot = dir + "/" + backend + ".png";
+    std::ofstream(script) << kScript;
+    std::filesystem::remove(shot);
+    const std::string cmd = std::string("'") + LOCKSTEP_BIN + "' view desk-fan --backend " + backend + " --size " + std::to_string(kW) + "x" +
+                            std::to_string(kH) + " --script '" + script + "' --screenshot '" + shot + "' > '" + dir + "/" + backend + ".log' 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (see " << dir << "/" << backend << ".log)";
+    ASSERT_TRUE(core::readColorPng(shot, r.shot).ok());
+
+    // The same Frame, offscreen.
+    const core::Scene scene = core::models::deskFan();
+    Script s;
+    ASSERT_TRUE(app::viewer::parseScript(kScript, "script.txt", scene, s).ok());
+    ViewState st(scene);
+    ASSERT_TRUE(app::viewer::runScriptTo(s, s.lastFrame(), st).ok());
+    EXPECT_DOUBLE_EQ(st.control("sweep"), 80.0);
+    const core::Frame frame = st.frame(kW, kH);
+    ASSERT_TRUE(b.gl->render(frame, r.gl).ok());
+    ASSERT_TRUE(b.vk->render(frame, r.vk).ok());
+    ViewState unmoved(scene);
+    unmoved.time = 1.5;
+    ASSERT_TRUE(b.gl->render(unmoved.frame(kW, kH), r.unmoved).ok());
+    core::writeColorPng(r.gl, dir + "/" + backend + "-offscreen-gl.png");
+}
+
+TEST(ViewerWindow, GlWindowShowsTheOffscreenFrame) {
+    Shots r;
+    runViewer("gl", r);
+    if (HasFatalFailure()) return;
+    ASSERT_EQ(r.shot.width, kW);
+    ASSERT_EQ(r.shot.height, kH);
+    EXPECT_EQ(rgbDiffering(r.shot, 0, r.gl), 0u);
+    EXPECT_EQ(rgbDiffering(r.shot, 0, r.vk), 0u);
+    EXPECT_GT(rgbDiffering(r.shot, 0, r.unmoved), std::size_t(kW * kH / 20)) << "the script did not change the picture";
+}
+
+TEST(ViewerWindow, VulkanSwapchainShowsTheOffscreenFrame) {
+    Shots r;
+    runViewer("vk", r);
+    if (HasFatalFailure()) return;
+    ASSERT_EQ(r.shot.width, kW);
+    ASSERT_EQ(r.shot.height, kH);
+    EXPECT_EQ(rgbDiffering(r.shot, 0, r.vk), 0u);
+    EXPECT_EQ(rgbDiffering(r.shot, 0, r.gl), 0u);
+    EXPECT_GT(rgbDiffering(r.shot, 0, r.unmoved), std::size_t(kW * kH / 20));
+}
+
+TEST(ViewerWindow, SplitShowsGlVulkanAndABlackDifference) {
+    Shots r;
+    runViewer("split", r);
+    if (HasFatalFailure()) return;
+    ASSERT_EQ(r.shot.width, 3 * kW + 2 * kGap);
+    ASSERT_EQ(r.shot.height, kH);
+    EXPECT_EQ(rgbDiffering(r.shot, 0, r.gl), 0u);
+    EXPECT_EQ(rgbDiffering(r.shot, kW + kGap, r.vk), 0u);
+    core::Image black;
+    black.resize(kW, kH);
+    for (std::size_t i = 0; i < black.rgba.size(); i += 4) black.rgba[i] = black.rgba[i + 1] = black.rgba[i + 2] = 0;
+    EXPECT_EQ(rgbDiffering(r.shot, 2 * (kW + kGap), black), 0u) << "the heat map shows differences";
+}
+
+}  // namespace
+}  // namespace lockstep::tests
