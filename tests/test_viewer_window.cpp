@@ -5,6 +5,7 @@
 // window has no alpha channel), as the parity tests do.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -120,6 +121,32 @@ TEST(ViewerWindow, SplitShowsGlVulkanAndABlackDifference) {
     black.resize(kW, kH);
     for (std::size_t i = 0; i < black.rgba.size(); i += 4) black.rgba[i] = black.rgba[i + 1] = black.rgba[i + 2] = 0;
     EXPECT_EQ(rgbDiffering(r.shot, 2 * (kW + kGap), black), 0u) << "the heat map shows differences";
+}
+
+// The manual's own sequence, issued to GL: glLoadIdentity; glRotated(-5, 0, 1, 0); glMultMatrixd(C)
+// (own axes) and glLoadMatrixd(C); glRotated(-5, 0, 1, 0) (world axes), read back with
+// glGetFloatv(GL_MODELVIEW_MATRIX): the viewer's [C] after the same turns, in double, rounds to it.
+TEST(ViewerCamera, GlComputesTheSameCameraMatrix) {
+    Backends& b = backends();
+    ASSERT_TRUE(b.glStatus.ok()) << b.glStatus.message();
+    ViewState st(core::models::deskFan());
+    st.camera.turn(app::viewer::Frame3::World, 40, {0, 1, 0});
+    st.camera.move(app::viewer::Frame3::Own, {0.3, 0, -1});
+    for (const auto about : {app::viewer::Frame3::Own, app::viewer::Frame3::World}) {
+        const auto c = st.camera.array();
+        const core::Ops ops = about == app::viewer::Frame3::Own
+                                  ? core::Ops{core::Op::rotate(-5, 0, 1, 0), core::Op::multMatrix(c)}
+                                  : core::Ops{core::Op::loadMatrix(c), core::Op::rotate(-5, 0, 1, 0)};
+        core::Mat4 gl;
+        ASSERT_TRUE(b.gl->evaluateOps(ops, false, gl).ok());
+        app::viewer::CameraMatrix mine;
+        mine.set(st.camera.matrix());
+        mine.turn(about, 5, {0, 1, 0});
+        for (int col = 0; col < 4; col++)
+            for (int row = 0; row < 4; row++)
+                EXPECT_NEAR(gl[col][row], mine.matrix()[col][row], 2e-6 * (1 + std::abs(mine.matrix()[col][row])))
+                    << (about == app::viewer::Frame3::Own ? "own" : "world") << " [" << col << "][" << row << "]";
+    }
 }
 
 }  // namespace
