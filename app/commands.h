@@ -14,5 +14,6 @@ void addAgreement(CLI::App& app, int& result);
 void addExport(CLI::App& app, int& result);
 void addContactSheet(CLI::App& app, int& result);
 void addView(CLI::App& app, int& result);  // only with LOCKSTEP_VIEWER
+void addInfo(CLI::App& app, int& result);
 
 }  // namespace lockstep::app

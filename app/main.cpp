@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     lockstep::app::addAgreement(app, result);
     lockstep::app::addExport(app, result);
     lockstep::app::addContactSheet(app, result);
+    lockstep::app::addInfo(app, result);
 #ifdef LOCKSTEP_VIEWER
     lockstep::app::addView(app, result);
 #endif

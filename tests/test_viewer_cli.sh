@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The newcomer path and the viewer's command line: version, unknown commands, view's usage
+# errors (no window needed), info. Usage: test_viewer_cli.sh LOCKSTEP OUTDIR
+set -u
+bin=$1; out=$2
+rm -rf "$out"; mkdir -p "$out"
+fails=0; passes=0
+check() {  # check NAME EXPECTED_EXIT GREP_PATTERN -- ARGS...
+  local name=$1 want=$2 pattern=$3; shift 4
+  local log="$out/$name.log"
+  "$bin" "$@" >"$log" 2>&1; local got=$?
+  if [ "$got" -ne "$want" ]; then echo "FAIL $name: exit $got, wanted $want"; sed 's/^/  | /' "$log"; fails=$((fails+1)); return; fi
+  if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$log"; then echo "FAIL $name: output lacks /$pattern/"; sed 's/^/  | /' "$log"; fails=$((fails+1)); return; fi
+  echo "ok   $name"; passes=$((passes+1))
+}
+check version 0 "^lockstep [0-9]+\.[0-9]+\.[0-9]+$" -- --version
+check unknown_command 2 "unknown command 'xyz'" -- xyz
+check unknown_command_lists 2 "commands: render, list" -- frobnicate
+check view_help 0 "--backend" -- view --help
+check view_keys 0 "sweep up \(head oscillation amplitude\)" -- view --keys
+check view_keys_camera 0 "Ctrl\+<camera key>" -- view --keys
+check view_bad_backend 2 "--backend 'dx12'" -- view --backend dx12
+check view_bad_size 2 "--size 'huge'" -- view --size huge
+check view_bad_model 2 "" -- view no-such-model
+printf '0 key J\n1 jump 3\n' >"$out/bad.txt"
+check view_bad_script 2 "bad.txt:2: unknown command 'jump'" -- view --script "$out/bad.txt"
+check view_missing_script 2 "cannot open the script" -- view --script "$out/none.txt"
+check info_vulkan 0 "needs ok +VK_EXT_provoking_vertex" -- info --kind vulkan
+check info_osmesa 0 "GL_RENDERER +llvmpipe" -- info --kind osmesa
+check info_bad_kind 2 "--kind 'dx'" -- info --kind dx
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]
