@@ -149,3 +149,65 @@ TEST(Script, ReplaysControlsTimeAndScreenshots) {
 
 }  // namespace
 }  // namespace lockstep::app::viewer
+
+namespace lockstep::app::viewer {
+namespace {
+
+TEST(Tutor, DragsReachTheFrame) {
+    const core::Scene scene = core::models::deskFan();
+    const core::Frame f0 = ViewState(scene).frame(64, 64);
+    // Pick a drawn node with a glRotated of its own, and the first light.
+    std::string node;
+    int opIndex = -1;
+    for (const core::Draw& d : f0.draws)
+        for (const core::NodeXform& l : d.chain)
+            for (std::size_t i = 0; i < l.ops.size() && node.empty(); i++)
+                if (l.ops[i].kind == core::OpKind::Rotate) node = l.node, opIndex = int(i);
+    ASSERT_FALSE(node.empty());
+    Script s;
+    const std::string text = "0 drag op " + node + " " + std::to_string(opIndex) + " 0 33\n0 drag material " + f0.draws[0].name +
+                             " diffuse 1 0.25\n0 drag light 0 position 1 7.5\n";
+    ASSERT_TRUE(parseScript(text, "t.txt", scene, s).ok()) << parseScript(text, "t.txt", scene, s).message();
+    ViewState st(scene);
+    ASSERT_TRUE(runScriptTo(s, 0, st).ok());
+    const core::Frame f = st.frame(64, 64);
+    int levels = 0;
+    for (const core::Draw& d : f.draws)
+        for (const core::NodeXform& l : d.chain)
+            if (l.node == node) {
+                EXPECT_EQ(l.ops[std::size_t(opIndex)].v[0], 33.0);
+                levels++;
+            }
+    EXPECT_GE(levels, 1);
+    EXPECT_FLOAT_EQ(f.draws[0].front.diffuse.g, 0.25f);
+    EXPECT_FLOAT_EQ(f.lights[0].position.y, 7.5f);
+    EXPECT_NE(parseScript("0 drag op nowhere 0 0 1\n", "t.txt", scene, s).message().find("no node 'nowhere'"), std::string::npos);
+    EXPECT_NE(parseScript("0 drag material " + node + " glow 0 1\n", "t.txt", scene, s).message().find("expected ambient"), std::string::npos);
+}
+
+TEST(Tutor, SwapTranslateAndRotate) {
+    const core::Scene scene = core::models::deskFan();
+    ViewState st(scene);
+    const core::Frame f0 = st.frame(64, 64);
+    for (const core::Draw& d : f0.draws) {
+        const core::Ops& ops = d.chain.back().ops;
+        int t = -1, r = -1;
+        for (int i = 0; i < int(ops.size()); i++) {
+            if (ops[std::size_t(i)].kind == core::OpKind::Translate && t < 0) t = i;
+            if (ops[std::size_t(i)].kind == core::OpKind::Rotate && r < 0) r = i;
+        }
+        if (t < 0 || r < 0) continue;
+        st.toggleSwap(d.chain.back().node);
+        const core::Frame f = st.frame(64, 64);
+        for (const core::Draw& e : f.draws)
+            if (e.name == d.name) {
+                EXPECT_EQ(e.chain.back().ops[std::size_t(t)].kind, core::OpKind::Rotate);
+                EXPECT_EQ(e.chain.back().ops[std::size_t(r)].kind, core::OpKind::Translate);
+            }
+        return;
+    }
+    GTEST_SKIP() << "no node of the desk fan has both a translate and a rotate";
+}
+
+}  // namespace
+}  // namespace lockstep::app::viewer

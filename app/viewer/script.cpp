@@ -31,7 +31,26 @@ struct VerbSpec {
 };
 const VerbSpec kVerbs[] = {{"key", 1}, {"hold", 2}, {"control", 2}, {"time", 1}, {"play", 0}, {"pause", 0},
                            {"speed", 1}, {"turn", 3}, {"move", 3}, {"orbit", 2}, {"projection", 1},
-                           {"screenshot", 1}, {"quit", 0}};
+                           {"screenshot", 1}, {"quit", 0}, {"drag", 5}, {"swap", 1}};
+
+// Applies a drag line to `st` (also used to check it while parsing).
+Status drag(const std::vector<std::string>& a, ViewState& st) {
+    std::vector<double> n;
+    for (std::size_t i = 2; i < a.size(); i++) {
+        double v = 0;
+        if (i == 2 && (a[0] == "material" || a[0] == "light")) continue;  // PNAME
+        if (!number(a[i], v)) return Status::error("'" + a[i] + "' is not a number");
+        n.push_back(v);
+    }
+    if (a[0] == "op") return st.dragOp(a[1], int(n[0]), int(n[1]), n[2]);
+    if (a[0] == "material") return st.dragMaterial(a[1], a[2], int(n[0]), n[1]);
+    if (a[0] == "light") {
+        double i = 0;
+        if (!number(a[1], i)) return Status::error("'" + a[1] + "' is not a light number");
+        return st.dragLight(int(i), a[2], int(n[0]), n[1]);
+    }
+    return Status::error("drag '" + a[0] + "': expected op, material or light");
+}
 
 }  // namespace
 
@@ -58,7 +77,7 @@ Status parseScript(const std::string& text, const std::string& file, const core:
         const VerbSpec* spec = nullptr;
         for (const VerbSpec& v : kVerbs) if (l.verb == v.verb) spec = &v;
         if (!spec)
-            return bad("unknown command '" + l.verb + "' (key, hold, control, time, play, pause, speed, turn, move, orbit, projection, screenshot, quit)");
+            return bad("unknown command '" + l.verb + "' (key, hold, control, time, play, pause, speed, turn, move, orbit, projection, drag, swap, screenshot, quit)");
         if (int(l.args.size()) != spec->args)
             return bad("'" + l.verb + "' takes " + std::to_string(spec->args) + " argument(s), got " + std::to_string(l.args.size()));
         double v = 0;
@@ -85,6 +104,17 @@ Status parseScript(const std::string& text, const std::string& file, const core:
         }
         if (l.verb == "projection" && a[0] != "perspective" && a[0] != "ortho" && a[0] != "zs")
             return bad("'" + a[0] + "': expected perspective, ortho or zs");
+        if (l.verb == "drag") {
+            ViewState probe(scene);
+            if (Status d = drag(a, probe); !d) return bad(d.message());
+        }
+        if (l.verb == "swap") {
+            const core::Frame f = core::evaluate(scene, 0.0, {}, 16, 16);
+            bool found = false;
+            for (const core::Draw& d : f.draws)
+                for (const core::NodeXform& x : d.chain) found = found || x.node == a[0];
+            if (!found) return bad("no node '" + a[0] + "' in " + scene.name);
+        }
         if (l.verb == "key" || l.verb == "hold") {
             ViewState probe(scene);  // the key must mean something to the viewer
             const bool ok = l.verb == "key" ? probe.key(a[0]) : probe.hold(a[0], 0.0);
@@ -123,6 +153,8 @@ Status applyFrame(const Script& s, int frame, ViewState& st, std::vector<std::st
         else if (l.verb == "projection") st.projection = a[0] == "ortho" ? Projection::Ortho : a[0] == "zs" ? Projection::Zs : Projection::Perspective;
         else if (l.verb == "screenshot") screenshots.push_back(a[0]);
         else if (l.verb == "quit") quit = true;
+        else if (l.verb == "drag") LOCKSTEP_TRY(drag(a, st));
+        else if (l.verb == "swap") st.toggleSwap(a[0]);
     }
     return {};
 }

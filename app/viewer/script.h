@@ -12,6 +12,10 @@
 //   FRAME move own|world x|y|z DISTANCE     shift the camera
 //   FRAME orbit x|y|z DEGREES               turn about a world axis through the target
 //   FRAME projection perspective|ortho|zs
+//   FRAME drag op NODE OP ARG VALUE         tutor: argument ARG of the node's own call OP
+//   FRAME drag material NODE PNAME COMPONENT VALUE   (ambient|diffuse|specular|emission|shininess)
+//   FRAME drag light I PNAME COMPONENT VALUE          (position|ambient|diffuse|specular|spot_direction)
+//   FRAME swap NODE                         tutor: the node's glTranslated and glRotated trade places
 //   FRAME screenshot PATH                   write the window's picture after this frame is shown
 //   FRAME quit                              stop after this frame
 // In scripted runs the clock is fixed: every frame advances a playing animation by 1/30 s, so a

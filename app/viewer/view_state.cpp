@@ -219,6 +219,37 @@ core::Frame ViewState::frame(int width, int height) const {
             s.depthMask = true;
         }
     }
+    // --- tutor edits ---
+    for (const std::string& node : swapTranslateRotate)
+        for (core::Draw& d : f.draws) {
+            if (d.chain.empty() || d.chain.back().node != node) continue;
+            core::Ops& ops = d.chain.back().ops;
+            auto t = std::find_if(ops.begin(), ops.end(), [](const core::Op& o) { return o.kind == core::OpKind::Translate; });
+            auto r = std::find_if(ops.begin(), ops.end(), [](const core::Op& o) { return o.kind == core::OpKind::Rotate; });
+            if (t != ops.end() && r != ops.end()) std::iter_swap(t, r);
+        }
+    for (const OpEdit& e : opEdits)
+        for (core::Draw& d : f.draws)
+            for (core::NodeXform& l : d.chain)  // the node's level, in every draw below it
+                if (l.node == e.node && std::size_t(e.op) < l.ops.size()) l.ops[std::size_t(e.op)].v[std::size_t(e.arg)] = e.value;
+    for (const MaterialEdit& e : materialEdits)
+        for (core::Draw& d : f.draws) {
+            if (d.name != e.node) continue;
+            if (e.pname == "shininess") d.front.shininess = float(e.value);
+            else if (e.pname == "ambient") d.front.ambient[e.component] = float(e.value);
+            else if (e.pname == "diffuse") d.front.diffuse[e.component] = float(e.value);
+            else if (e.pname == "specular") d.front.specular[e.component] = float(e.value);
+            else if (e.pname == "emission") d.front.emission[e.component] = float(e.value);
+        }
+    for (const LightEdit& e : lightEdits) {
+        core::Light& l = f.lights[std::size_t(e.light)];
+        if (e.pname == "position") l.position[e.component] = float(e.value);
+        else if (e.pname == "ambient") l.ambient[e.component] = float(e.value);
+        else if (e.pname == "diffuse") l.diffuse[e.component] = float(e.value);
+        else if (e.pname == "specular") l.specular[e.component] = float(e.value);
+        else if (e.pname == "spot_direction") l.spotDirection[e.component] = float(e.value);
+    }
+
     // Blended draws are last (core::evaluate); sort them again for this camera.
     auto firstBlended = std::stable_partition(f.draws.begin(), f.draws.end(), [](const core::Draw& d) { return !d.state.blend; });
     std::vector<std::pair<float, core::Draw>> blended;
@@ -227,6 +258,54 @@ core::Frame ViewState::frame(int width, int height) const {
     std::stable_sort(blended.begin(), blended.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     for (auto& b : blended) f.draws.push_back(std::move(b.second));
     return f;
+}
+
+core::Status ViewState::dragOp(const std::string& node, int op, int arg, double value) {
+    const core::Frame f = core::evaluate(scene_, time, controls, 16, 16);
+    for (const core::Draw& d : f.draws)
+        for (const core::NodeXform& l : d.chain) {
+            if (l.node != node) continue;
+            if (op < 0 || std::size_t(op) >= l.ops.size())
+                return core::Status::error("drag: node '" + node + "' has " + std::to_string(l.ops.size()) + " call(s) of its own");
+            const core::Op& o = l.ops[std::size_t(op)];
+            if (arg < 0 || arg >= core::opArgCount(o.kind))
+                return core::Status::error("drag: " + core::describe(o) + " has " + std::to_string(core::opArgCount(o.kind)) + " argument(s)");
+            for (OpEdit& e : opEdits)
+                if (e.node == node && e.op == op && e.arg == arg) return e.value = value, core::Status{};
+            opEdits.push_back({node, op, arg, value});
+            return {};
+        }
+    return core::Status::error("drag: no node '" + node + "' in the frame of " + scene_.name);
+}
+
+core::Status ViewState::dragMaterial(const std::string& node, const std::string& pname, int component, double value) {
+    if (pname != "ambient" && pname != "diffuse" && pname != "specular" && pname != "emission" && pname != "shininess")
+        return core::Status::error("drag: material '" + pname + "': expected ambient, diffuse, specular, emission or shininess");
+    if (component < 0 || component > (pname == "shininess" ? 0 : 3)) return core::Status::error("drag: material " + pname + ": component out of range");
+    const core::Frame f = core::evaluate(scene_, time, controls, 16, 16);
+    if (std::none_of(f.draws.begin(), f.draws.end(), [&](const core::Draw& d) { return d.name == node; }))
+        return core::Status::error("drag: no drawn node '" + node + "' in " + scene_.name);
+    for (MaterialEdit& e : materialEdits)
+        if (e.node == node && e.pname == pname && e.component == component) return e.value = value, core::Status{};
+    materialEdits.push_back({node, pname, component, value});
+    return {};
+}
+
+core::Status ViewState::dragLight(int light, const std::string& pname, int component, double value) {
+    if (light < 0 || light > 7) return core::Status::error("drag: light " + std::to_string(light) + ": expected 0..7");
+    if (pname != "position" && pname != "ambient" && pname != "diffuse" && pname != "specular" && pname != "spot_direction")
+        return core::Status::error("drag: light '" + pname + "': expected position, ambient, diffuse, specular or spot_direction");
+    if (component < 0 || component > (pname == "spot_direction" ? 2 : 3)) return core::Status::error("drag: light " + pname + ": component out of range");
+    for (LightEdit& e : lightEdits)
+        if (e.light == light && e.pname == pname && e.component == component) return e.value = value, core::Status{};
+    lightEdits.push_back({light, pname, component, value});
+    return {};
+}
+
+void ViewState::toggleSwap(const std::string& node) {
+    auto it = std::find(swapTranslateRotate.begin(), swapTranslateRotate.end(), node);
+    if (it == swapTranslateRotate.end()) swapTranslateRotate.push_back(node);
+    else swapTranslateRotate.erase(it);
 }
 
 std::string ViewState::status() const {

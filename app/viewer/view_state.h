@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "app/viewer/camera.h"
+#include "core/status.h"
 #include "core/frame.h"
 #include "core/scene.h"
 
@@ -77,6 +78,27 @@ public:
 
     // A one-line status for the window title / console.
     std::string status() const;
+
+    // --- tutor: arguments dragged by hand, applied to every frame (script verbs `drag`, `swap`) ---
+    // An argument of one of a node's own calls (its level of the chain, so every draw below the
+    // node moves with it): `op` indexes the node's ops, `arg` the op's arguments (Op::v).
+    struct OpEdit { std::string node; int op = 0, arg = 0; double value = 0; };
+    // A material component of a drawn node (glMaterialfv on the front material): pname is
+    // ambient, diffuse, specular, emission (component 0..3) or shininess (component 0).
+    struct MaterialEdit { std::string node, pname; int component = 0; double value = 0; };
+    // A light component: position, ambient, diffuse, specular (0..3), spot_direction (0..2).
+    struct LightEdit { int light = 0; std::string pname; int component = 0; double value = 0; };
+    std::vector<OpEdit> opEdits;
+    std::vector<MaterialEdit> materialEdits;
+    std::vector<LightEdit> lightEdits;
+    // Nodes whose own level issues its glRotated before its glTranslated (or the other way round):
+    // the first Translate and the first Rotate of the level trade places.
+    std::vector<std::string> swapTranslateRotate;
+    // Sets (or replaces) an edit. Errors name what does not exist in the current frame.
+    core::Status dragOp(const std::string& node, int op, int arg, double value);
+    core::Status dragMaterial(const std::string& node, const std::string& pname, int component, double value);
+    core::Status dragLight(int light, const std::string& pname, int component, double value);
+    void toggleSwap(const std::string& node);
 
 private:
     core::Scene scene_;
