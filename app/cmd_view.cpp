@@ -14,11 +14,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 
 #include "app/commands.h"
 #include "app/viewer/script.h"
+#include "app/viewer/tutor.h"
 #include "app/viewer/view_state.h"
 #include "backend_gl/gl_backend.h"
 #include "backend_gl/gl_window.h"
@@ -51,7 +53,10 @@ struct ViewArgs {
     std::string screenshot;
     int frames = 0;
     bool keys = false;
+    bool tutor = false, noTutor = false;
 };
+
+constexpr int kPanel = 460;  // width of the tutor panel, right of the pictures
 
 int fail(int code, const std::string& msg) {
     std::fprintf(stderr, "lockstep view: %s\n", msg.c_str());
@@ -132,6 +137,21 @@ std::string agreement(const core::Image& gl, const core::Image& vk) {
     return b;
 }
 
+// `pic` at the left of a winW x winH picture, `panel` at its right edge.
+core::Image beside(const core::Image& pic, const core::Image& panel, int winW, int winH) {
+    core::Image out;
+    out.resize(winW, winH);
+    std::fill(out.rgba.begin(), out.rgba.end(), std::uint8_t(0));
+    auto blit = [&](const core::Image& im, int x0) {
+        for (int y = 0; y < std::min(im.height, winH); y++)
+            for (int x = 0; x < im.width && x0 + x < winW; x++)
+                std::memcpy(&out.rgba[(std::size_t(y) * winW + x0 + x) * 4], &im.rgba[(std::size_t(y) * im.width + x) * 4], 4);
+    };
+    blit(pic, 0);
+    blit(panel, winW - panel.width);
+    return out;
+}
+
 bool parseSize(const std::string& s, int& w, int& h) {
     int n = 0;
     if (std::sscanf(s.c_str(), "%dx%d%n", &w, &h, &n) != 2 || n != int(s.size())) return false;
@@ -140,9 +160,12 @@ bool parseSize(const std::string& s, int& w, int& h) {
 
 struct Input {
     ViewState* st = nullptr;
+    viewer::Tutor* tutor = nullptr;
+    int panelX = 1 << 30;  // window x where the panel starts
     bool dragging = false;
     double lastX = 0, lastY = 0;
     bool screenshot = false, quit = false;
+    float wheel = 0;  // over the panel, for the tutor
 };
 
 void onKey(GLFWwindow* win, int key, int, int action, int mods) {
@@ -159,8 +182,8 @@ void onKey(GLFWwindow* win, int key, int, int action, int mods) {
 void onButton(GLFWwindow* win, int button, int action, int) {
     auto* in = static_cast<Input*>(glfwGetWindowUserPointer(win));
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
-    in->dragging = action == GLFW_PRESS;
     glfwGetCursorPos(win, &in->lastX, &in->lastY);
+    in->dragging = action == GLFW_PRESS && in->lastX < in->panelX;  // drags in the panel are the tutor's
 }
 
 void onCursor(GLFWwindow* win, double x, double y) {
@@ -175,6 +198,12 @@ void onCursor(GLFWwindow* win, double x, double y) {
 
 void onScroll(GLFWwindow* win, double, double dy) {
     auto* in = static_cast<Input*>(glfwGetWindowUserPointer(win));
+    double x = 0, y = 0;
+    glfwGetCursorPos(win, &x, &y);
+    if (x >= in->panelX) {
+        in->wheel += float(dy);
+        return;
+    }
     in->st->camera.move(viewer::Frame3::Own, {0, 0, -dy * in->st->moveStep()});
 }
 
@@ -204,11 +233,16 @@ int run(const ViewArgs& a) {
     struct Terminate { ~Terminate() { glfwTerminate(); } } terminate;
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     const bool split = a.backend == "split";
-    const int winW = split ? 3 * w + 2 * kGap : w;
+    const bool withTutor = a.tutor || (!scripted && !a.noTutor);
+    const int panelW = withTutor ? kPanel : 0;
+    const int winW = (split ? 3 * w + 2 * kGap : w) + panelW;
     GLFWwindow* win = glfwCreateWindow(winW, h, ("lockstep view " + scene.name).c_str(), nullptr, nullptr);
     if (!win) return fail(kFailure, "glfwCreateWindow failed");
     Input input;
     input.st = &st;
+    std::unique_ptr<viewer::Tutor> tutor;
+    if (withTutor) tutor = std::make_unique<viewer::Tutor>();
+    input.tutor = tutor.get();
     glfwSetWindowUserPointer(win, &input);
     glfwSetKeyCallback(win, onKey);
     glfwSetMouseButtonCallback(win, onButton);
@@ -236,6 +270,7 @@ int run(const ViewArgs& a) {
     if (presenter) std::printf("%s", presenter->info().c_str());
 
     // --- the loop: script lines, frame, draw, present, screenshots ---
+    viewer::TutorInfo tutorInfo;
     auto last = std::chrono::steady_clock::now();
     int shotCount = 0;
     for (int k = 0; !glfwWindowShouldClose(win) && !input.quit && (!scripted || k < frames); k++) {
@@ -248,7 +283,9 @@ int run(const ViewArgs& a) {
 
         int fbW = 0, fbH = 0;
         glfwGetFramebufferSize(win, &fbW, &fbH);
-        const int fw = split ? (fbW - 2 * kGap) / 3 : fbW;
+        const int picsW = fbW - panelW;
+        const int fw = split ? (picsW - 2 * kGap) / 3 : picsW;
+        input.panelX = withTutor ? picsW : 1 << 30;
         if (fw <= 0 || fbH <= 0) {  // minimised: wait for the window to come back
             if (!scripted) glfwWaitEventsTimeout(0.2);
             k--;
@@ -259,21 +296,52 @@ int run(const ViewArgs& a) {
         core::Image shot, glImg, vkImg;
         const bool wantShot = !shots.empty();
         std::string title = "lockstep view " + a.backend + "  " + st.status();
+        using Clock = std::chrono::steady_clock;
+        auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+        core::Image panel;
+        auto drawPanel = [&] {
+            if (!tutor) return;
+            double mx = -1, my = -1;
+            glfwGetCursorPos(win, &mx, &my);
+            viewer::TutorInput ti;
+            if (mx >= picsW) ti.mouseX = float(mx - picsW), ti.mouseY = float(my);
+            ti.mouseDown = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !input.dragging;
+            ti.wheel = input.wheel;
+            input.wheel = 0;
+            tutorInfo.backend = a.backend;
+            tutor->draw(st, frame, tutorInfo, ti, 1.0 / 30, panelW, fbH, panel);
+        };
         if (a.backend == "gl") {
+            const auto t0 = Clock::now();
             if (core::Status s = gl->draw(frame); !s) return fail(kFailure, "GL: " + s.message());
-            if (core::Status s = glWin->present(fw, fbH, wantShot ? &shot : nullptr); !s) return fail(kFailure, s.message());
+            tutorInfo.glMs = ms(t0);
+            tutorInfo.glRenderer = gl->device().renderer;
+            drawPanel();
+            if (core::Status s = glWin->present(fw, fbH, fbW, fbH, tutor ? &panel : nullptr, picsW, wantShot ? &shot : nullptr); !s)
+                return fail(kFailure, s.message());
         } else {
             core::Image pic;
+            auto t0 = Clock::now();
             if (core::Status s = vk->render(frame, vkImg); !s) return fail(kFailure, "Vulkan: " + s.message());
+            tutorInfo.vkMs = ms(t0);
+            tutorInfo.vkRenderer = vk->device().renderer;
             if (split) {
+                t0 = Clock::now();
                 if (core::Status s = gl->render(frame, glImg); !s) return fail(kFailure, "GL: " + s.message());
+                tutorInfo.glMs = ms(t0);
+                tutorInfo.glRenderer = gl->device().renderer;
                 pic = composite(glImg, vkImg);
                 const std::string agree = agreement(glImg, vkImg);
+                tutorInfo.agreement = agree;
                 title += "  |  GL | VK | diff: " + agree;
                 if (scripted) std::printf("frame %d: %s\n", k, agree.c_str());
+            } else {
+                pic = vkImg;
             }
+            drawPanel();
+            if (tutor) pic = beside(pic, panel, fbW, fbH);
             bool presented = false;
-            if (core::Status s = presenter->present(split ? pic : vkImg, fbW, fbH, wantShot ? &shot : nullptr, presented); !s)
+            if (core::Status s = presenter->present(pic, fbW, fbH, wantShot ? &shot : nullptr, presented); !s)
                 return fail(kFailure, s.message());
         }
         for (const std::string& path : shots) {
@@ -302,6 +370,8 @@ void addView(CLI::App& app, int& result) {
     cmd->add_option("--script", args->script, "timed keys, control values and camera moves (see app/viewer/script.h)");
     cmd->add_option("--screenshot", args->screenshot, "write the window's last frame as PNG (scripted runs)");
     cmd->add_flag("--keys", args->keys, "print the key bindings for the model and exit");
+    cmd->add_flag("--tutor", args->tutor, "show the tutor panel in scripted runs too (it is on in interactive ones)");
+    cmd->add_flag("--no-tutor", args->noTutor, "hide the tutor panel");
     cmd->callback([args, &result] { result = run(*args); });
 }
 

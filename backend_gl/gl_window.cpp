@@ -20,6 +20,11 @@ struct GlWindow::Fns {
     decltype(&::glPixelStorei) pixelStorei = nullptr;
     decltype(&::glGetError) getError = nullptr;
     decltype(&::glGetString) getString = nullptr;
+    decltype(&::glPushAttrib) pushAttrib = nullptr;
+    decltype(&::glPopAttrib) popAttrib = nullptr;
+    decltype(&::glDisable) disable = nullptr;
+    decltype(&::glDrawPixels) drawPixels = nullptr;
+    PFNGLWINDOWPOS2IPROC windowPos2i = nullptr;
 };
 
 namespace {
@@ -52,11 +57,16 @@ Status GlWindow::create(const GlWindowTarget& target, std::unique_ptr<GlWindow>&
     LOCKSTEP_TRY(load(w->ctx_, "glPixelStorei", f.pixelStorei));
     LOCKSTEP_TRY(load(w->ctx_, "glGetError", f.getError));
     LOCKSTEP_TRY(load(w->ctx_, "glGetString", f.getString));
+    LOCKSTEP_TRY(load(w->ctx_, "glPushAttrib", f.pushAttrib));
+    LOCKSTEP_TRY(load(w->ctx_, "glPopAttrib", f.popAttrib));
+    LOCKSTEP_TRY(load(w->ctx_, "glDisable", f.disable));
+    LOCKSTEP_TRY(load(w->ctx_, "glDrawPixels", f.drawPixels));
+    LOCKSTEP_TRY(load(w->ctx_, "glWindowPos2i", f.windowPos2i));
     window = std::move(w);
     return {};
 }
 
-Status GlWindow::present(int w, int h, core::Image* shot) {
+Status GlWindow::present(int w, int h, int winW, int winH, const core::Image* overlay, int overlayX, core::Image* shot) {
     LOCKSTEP_TRY(ctx_->makeCurrent());
     Fns& f = *fn_;
     GLint fbo = 0;
@@ -65,15 +75,28 @@ Status GlWindow::present(int w, int h, core::Image* shot) {
     f.bindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(fbo));
     f.bindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     f.blitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (overlay && overlay->width > 0 && overlay->height > 0) {
+        const int ow = overlay->width, oh = overlay->height;
+        std::vector<std::uint8_t> flipped(std::size_t(ow) * oh * 4);  // glDrawPixels goes bottom to top
+        const std::size_t row = std::size_t(ow) * 4;
+        for (int y = 0; y < oh; y++) std::memcpy(&flipped[std::size_t(y) * row], &overlay->rgba[std::size_t(oh - 1 - y) * row], row);
+        f.pushAttrib(GL_ALL_ATTRIB_BITS);
+        for (GLenum cap : {GL_DEPTH_TEST, GL_BLEND, GL_ALPHA_TEST, GL_TEXTURE_2D, GL_STENCIL_TEST, GL_SCISSOR_TEST, GL_FOG})
+            f.disable(cap);
+        f.pixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        f.windowPos2i(overlayX, winH - oh);
+        f.drawPixels(ow, oh, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+        f.popAttrib();
+    }
     if (shot) {
-        std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4);
+        std::vector<std::uint8_t> rgba(std::size_t(winW) * winH * 4);
         f.bindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         f.readBuffer(GL_BACK);
         f.pixelStorei(GL_PACK_ALIGNMENT, 1);
-        f.readPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-        shot->resize(w, h);
-        const std::size_t row = std::size_t(w) * 4;
-        for (int y = 0; y < h; y++) std::memcpy(&shot->rgba[std::size_t(y) * row], &rgba[std::size_t(h - 1 - y) * row], row);
+        f.readPixels(0, 0, winW, winH, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        shot->resize(winW, winH);
+        const std::size_t row = std::size_t(winW) * 4;
+        for (int y = 0; y < winH; y++) std::memcpy(&shot->rgba[std::size_t(y) * row], &rgba[std::size_t(winH - 1 - y) * row], row);
     }
     f.bindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
     if (const GLenum e = f.getError(); e != GL_NO_ERROR) {

@@ -27,10 +27,12 @@ public:
     static core::Status create(const GlWindowTarget& target, std::unique_ptr<GlWindow>& window, std::unique_ptr<GlBackend>& backend);
     ~GlWindow();
 
-    // After backend->draw() of a w x h frame: blit to the back buffer, read it into `shot` when
-    // not null (colour only, rows top to bottom; depth left empty), swap. The window's
-    // framebuffer must be at least w x h.
-    core::Status present(int w, int h, core::Image* shot);
+    // After backend->draw() of a w x h frame: blit it to the back buffer's lower-left corner;
+    // then `overlay` (optional, e.g. the tutor panel; rows top to bottom) at (overlayX, top) with
+    // glWindowPos2i + glDrawPixels inside glPushAttrib/glPopAttrib (depth, blend, alpha test,
+    // texturing, stencil, scissor off); read the whole winW x winH back buffer into `shot` when not
+    // null (colour only, rows top to bottom); swap.
+    core::Status present(int w, int h, int winW, int winH, const core::Image* overlay, int overlayX, core::Image* shot);
     // §1 as set up: the EGL lines of GlContext::windowInfo plus GL_VENDOR / RENDERER / VERSION
     // and the number of GL extensions.
     std::string info() const;

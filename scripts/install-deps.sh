@@ -11,6 +11,7 @@ pkgs=(
   libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libassimp-dev
+  libimgui-dev
   xvfb xauth python3
 )
 

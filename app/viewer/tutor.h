@@ -1,0 +1,56 @@
+// app/viewer/tutor.h — the tutor panel (Dear ImGui, drawn on the CPU), in the spirit of Nate
+// Robins' OpenGL tutors.
+//
+// For the selected node it shows the GL calls the frame makes for it as code (projection,
+// glLoadMatrixd(C), glLightfv(GL_LIGHTi, GL_POSITION, ...) under the modelview they are given
+// in, glPushMatrix + the node chain's glTranslated / glRotated / glScaled, glMaterialfv ...),
+// each numeric argument draggable with a one-line explanation, and beside it what Vulkan does for
+// the same state (the modelview / normal matrix core computes, the eye-space light position in
+// the uniform block, the pipeline key). Toggles swap the order of two calls (light position before
+// or after gluLookAt; translate before or after rotate). Every change goes through ViewState's
+// drag*/toggle* functions, so both backends get it in the same Frame.
+//
+// ImGui draws into an RGBA picture with a small CPU rasteriser (textured triangles, scissor,
+// alpha blending; the font atlas at 1:1, sampled nearest): one code path for the GL window, the
+// Vulkan swapchain and the split view, and no second GL library in the process (imgui's OpenGL2
+// backend would link libGL, see docs/design-notes.md). No GL, Vulkan or window headers here.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "app/viewer/view_state.h"
+#include "core/image.h"
+
+namespace lockstep::app::viewer {
+
+struct TutorInput {
+    float mouseX = -1, mouseY = -1;  // in panel pixels; outside = -1
+    bool mouseDown = false;
+    float wheel = 0;
+};
+
+struct TutorInfo {
+    std::string backend;                 // "gl", "vk", "split"
+    std::string glRenderer, vkRenderer;  // empty when that backend is not running
+    double glMs = 0, vkMs = 0;           // last frame's draw + readback (or present) time
+    std::string agreement;               // split: the frame's agreement line
+};
+
+class Tutor {
+public:
+    Tutor();
+    ~Tutor();
+    Tutor(const Tutor&) = delete;
+    Tutor& operator=(const Tutor&) = delete;
+
+    // Lays out the panel for `frame` (changes go to `state`) and draws it into `out` (w x h).
+    void draw(ViewState& state, const core::Frame& frame, const TutorInfo& info, const TutorInput& in, double dt, int w, int h, core::Image& out);
+    bool wantsMouse() const;  // the pointer is over a widget (don't orbit)
+    int selected = 0;         // index into frame.draws
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lockstep::app::viewer
