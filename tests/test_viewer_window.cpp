@@ -58,26 +58,28 @@ struct Shots {
     core::Image shot, gl, vk, unmoved;
 };
 
-void runViewer(const std::string& backend, Shots& r) {
+void runViewer(const std::string& backend, Shots& r, const char* scriptText = kScript, const std::string& extra = "") {
     ASSERT_TRUE(std::getenv("DISPLAY")) << "run through test_viewer_xvfb.sh, which starts Xvfb";
     Backends& b = backends();
     ASSERT_TRUE(b.glStatus.ok()) << b.glStatus.message();
     ASSERT_TRUE(b.vkStatus.ok()) << b.vkStatus.message();
     const std::string dir = outDir(), script = dir + "/script.txt", shot = dir + "/" + backend + ".png";
-    std::ofstream(script) << kScript;
+    std::ofstream(script) << scriptText;
     std::filesystem::remove(shot);
     const std::string cmd = std::string("'") + LOCKSTEP_BIN + "' view desk-fan --backend " + backend + " --size " + std::to_string(kW) + "x" +
-                            std::to_string(kH) + " --script '" + script + "' --screenshot '" + shot + "' > '" + dir + "/" + backend + ".log' 2>&1";
+                            std::to_string(kH) + " --script '" + script + "' --screenshot '" + shot + "' " + extra + " > '" + dir + "/" + backend + ".log' 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (see " << dir << "/" << backend << ".log)";
     ASSERT_TRUE(core::readColorPng(shot, r.shot).ok());
 
     // The same Frame, offscreen.
     const core::Scene scene = core::models::deskFan();
     Script s;
-    ASSERT_TRUE(app::viewer::parseScript(kScript, "script.txt", scene, s).ok());
+    ASSERT_TRUE(app::viewer::parseScript(scriptText, "script.txt", scene, s).ok());
     ViewState st(scene);
     ASSERT_TRUE(app::viewer::runScriptTo(s, s.lastFrame(), st).ok());
-    EXPECT_DOUBLE_EQ(st.control("sweep"), 80.0);
+    if (scriptText == kScript) {
+        EXPECT_DOUBLE_EQ(st.control("sweep"), 80.0);
+    }
     const core::Frame frame = st.frame(kW, kH);
     ASSERT_TRUE(b.gl->render(frame, r.gl).ok());
     ASSERT_TRUE(b.vk->render(frame, r.vk).ok());
@@ -121,6 +123,31 @@ TEST(ViewerWindow, SplitShowsGlVulkanAndABlackDifference) {
     black.resize(kW, kH);
     for (std::size_t i = 0; i < black.rgba.size(); i += 4) black.rgba[i] = black.rgba[i + 1] = black.rgba[i + 2] = 0;
     EXPECT_EQ(rgbDiffering(r.shot, 2 * (kW + kGap), black), 0u) << "the heat map shows differences";
+}
+
+// The tutor: a scripted drag of glRotated's angle (the fan head's own call), of a material
+// component and of a light position changes the Frame; the split window (with the panel) shows
+// GL and Vulkan changed the same way, both equal to offscreen renders of the dragged Frame.
+const char* kTutorScript =
+    "0 time 2\n"
+    "0 pause\n"
+    "1 drag material base diffuse 0 0.9\n"
+    "1 drag light 0 position 1 -0.5\n"
+    "2 swap base\n";
+
+TEST(ViewerWindow, TutorDragChangesBothImagesTheSameWay) {
+    Shots r;
+    runViewer("split", r, kTutorScript, "--tutor");
+    if (HasFatalFailure()) return;
+    ASSERT_GT(r.shot.width, 3 * kW + 2 * kGap);  // the panel is there
+    EXPECT_EQ(rgbDiffering(r.shot, 0, r.gl), 0u);
+    EXPECT_EQ(rgbDiffering(r.shot, kW + kGap, r.vk), 0u);
+    ViewState undragged(core::models::deskFan());
+    undragged.time = 2;
+    core::Image before;
+    ASSERT_TRUE(backends().vk->render(undragged.frame(kW, kH), before).ok());
+    EXPECT_GT(rgbDiffering(r.shot, 0, before), 100u) << "the drags did not change the GL picture";
+    EXPECT_GT(rgbDiffering(r.shot, kW + kGap, before), 100u) << "the drags did not change the Vulkan picture";
 }
 
 // The manual's own sequence, issued to GL: glLoadIdentity; glRotated(-5, 0, 1, 0); glMultMatrixd(C)
