@@ -15,5 +15,6 @@ void addExport(CLI::App& app, int& result);
 void addContactSheet(CLI::App& app, int& result);
 void addView(CLI::App& app, int& result);  // only with LOCKSTEP_VIEWER
 void addInfo(CLI::App& app, int& result);
+void addAnim(CLI::App& app, int& result);
 
 }  // namespace lockstep::app

@@ -28,5 +28,9 @@ check view_missing_script 2 "cannot open the script" -- view --script "$out/none
 check info_vulkan 0 "needs ok +VK_EXT_provoking_vertex" -- info --kind vulkan
 check info_osmesa 0 "GL_RENDERER +llvmpipe" -- info --kind osmesa
 check info_bad_kind 2 "--kind 'dx'" -- info --kind dx
+check anim 0 "compare 0 of 4 frames differ" -- anim desk-fan --frames 4 --fps 10 --size 64x48 --backend both --out "$out/anim"
+for i in 0 1 2 3; do [ -s "$out/anim/frame-000$i.png" ] || { echo "FAIL anim: frame-000$i.png missing"; fails=$((fails+1)); }; done
+cmp -s "$out/anim/frame-0000.png" "$out/anim/frame-0003.png" && { echo "FAIL anim: the animation does not move"; fails=$((fails+1)); }
+check anim_bad_fps 2 "--fps" -- anim --fps 0 --out "$out/anim2"
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
