@@ -139,9 +139,31 @@ void Tutor::draw(ViewState& st, const core::Frame& frame, const TutorInfo& info,
     if (!info.agreement.empty()) ImGui::TextWrapped("GL vs VK: %s", info.agreement.c_str());
     ImGui::Separator();
 
+    // --- the model's controls and its animation ---
+    if (ImGui::CollapsingHeader("model: controls and animation", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (const core::Control& c : st.scene().controls) {
+            float v = float(st.control(c.name));
+            ImGui::SetNextItemWidth(200);
+            if (ImGui::SliderFloat(c.name.c_str(), &v, float(c.min), float(c.max))) st.setControl(c.name, v);
+            ImGui::SameLine();
+            ImGui::TextDisabled("%s %s [%s/%s]", c.description.c_str(), c.unit.c_str(), c.keyDown.c_str(), c.keyUp.c_str());
+        }
+        ImGui::Checkbox("play", &st.playing);
+        ImGui::SameLine();
+        float speed = float(st.speed), t = float(st.time);
+        ImGui::SetNextItemWidth(120);
+        if (ImGui::SliderFloat("speed", &speed, 0.0625f, 16.0f, "x%.3g", ImGuiSliderFlags_Logarithmic)) st.speed = speed;
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(120);
+        if (ImGui::DragFloat("t (s)", &t, 0.01f)) st.time = t;
+    }
+
     if (frame.draws.empty()) {
         ImGui::Text("(nothing is drawn)");
     } else {
+        for (int i = 0; selected < 0 && i < int(frame.draws.size()); i++)
+            for (const core::Op& op : frame.draws[std::size_t(i)].chain.back().ops)
+                if (op.kind == core::OpKind::Rotate) selected = i;
         selected = std::clamp(selected, 0, int(frame.draws.size()) - 1);
         if (ImGui::BeginCombo("node", frame.draws[std::size_t(selected)].name.c_str())) {
             for (int i = 0; i < int(frame.draws.size()); i++)

@@ -46,7 +46,7 @@ public:
     // Lays out the panel for `frame` (changes go to `state`) and draws it into `out` (w x h).
     void draw(ViewState& state, const core::Frame& frame, const TutorInfo& info, const TutorInput& in, double dt, int w, int h, core::Image& out);
     bool wantsMouse() const;  // the pointer is over a widget (don't orbit)
-    int selected = 0;         // index into frame.draws
+    int selected = -1;        // index into frame.draws; -1: the first node that has a glRotated of its own
 
 private:
     struct Impl;
