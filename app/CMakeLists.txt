@@ -1,2 +1,11 @@
 add_executable(lockstep main.cpp cmd_render.cpp cmd_list.cpp cmd_conform.cpp cmd_agreement.cpp cmd_export.cpp cmd_contact.cpp report.cpp)
 target_link_libraries(lockstep PRIVATE lockstep_core lockstep_gl lockstep_vk CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB)
+# `lockstep conform`: worker processes, baselines, shards, suites (docs/conformance.md).
+target_sources(lockstep PRIVATE baseline.cpp conform_json.cpp conform_pool.cpp conform_shard.cpp conform_suite.cpp conform_worker.cpp)
+# The run block of a conformance report names the commit (read again at run time when the tree is there).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --tags OUTPUT_VARIABLE LOCKSTEP_GIT_DESCRIBE
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT LOCKSTEP_GIT_DESCRIBE)
+  set(LOCKSTEP_GIT_DESCRIBE "unknown")
+endif()
+target_compile_definitions(lockstep PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LOCKSTEP_GIT_DESCRIBE="${LOCKSTEP_GIT_DESCRIBE}")

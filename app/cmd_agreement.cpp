@@ -137,7 +137,7 @@ int runAgreement(const AgreementArgs& a) {
     for (const CaseResult& c : results[ref].cases) {
         Cell& vk = table[c.section][columns[0]];
         vk.cases++;
-        if (c.status == "error") { vk.missing++; details.push_back("- `" + c.name + "` " + columns[0] + ": " + c.message); continue; }
+        if (c.status == "Crash") { vk.missing++; details.push_back("- `" + c.name + "` " + columns[0] + ": " + c.message); continue; }
         const int md = std::max({c.maxChannelDiff[0], c.maxChannelDiff[1], c.maxChannelDiff[2], c.maxChannelDiff[3]});
         if (c.colorPixelsDiffering == 0) vk.exact++;
         else if (md <= 1) vk.oneLsb++;

@@ -1,19 +1,36 @@
-// app/cmd_conform.cpp — `lockstep conform`, `lockstep lint`, `lockstep report`.
+// app/cmd_conform.cpp — `lockstep conform`, `lockstep lint`, `lockstep report` (docs/conformance.md).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <memory>
+#include <set>
+#include <sstream>
 #include <string>
-#include <sys/wait.h>
+#include <sys/utsname.h>
 #include <unistd.h>
 
+#include "app/baseline.h"
 #include "app/commands.h"
+#include "app/conform_json.h"
+#include "app/conform_pool.h"
+#include "app/conform_shard.h"
+#include "app/conform_suite.h"
+#include "app/conform_worker.h"
 #include "app/report.h"
 #include "backend_gl/gl_backend.h"
-#include "backend_vk/vk_backend.h"
-#include "core/image.h"
 #include "core/io/case_file.h"
+
+#ifndef LOCKSTEP_GIT_DESCRIBE
+#define LOCKSTEP_GIT_DESCRIBE "unknown"
+#endif
+#ifndef LOCKSTEP_SOURCE_DIR
+#define LOCKSTEP_SOURCE_DIR ""
+#endif
 
 namespace lockstep::app {
 
@@ -24,20 +41,21 @@ using Json = nlohmann::json;
 struct ConformArgs {
     std::vector<std::string> paths;
     std::string report;
-    std::string results;        // write results.json here (used by --jobs children)
+    std::string results;        // write results.json here
     std::string glDriver = "osmesa";
     std::string expectations;   // default: <first dir>/expectations.json if present
-    std::string shard;          // "I/N"
+    std::string baseline, updateBaseline;
+    std::string shard;          // I/N, gitlab, k8s, auto
+    int shardTotal = 0;
     std::string saveGl;         // folder: GL colour PNG + raw float depth per case (for `lockstep agreement`)
+    std::string expectRenderer, expectMesa;  // renderer check (the suite passes these)
+    std::vector<std::string> history;        // earlier results.json, oldest first
+    std::string suite, suiteOut = "conform-out";
     int jobs = 1;
-    bool quiet = false;
+    int retries = 1;
+    double timeout = 60.0;
+    bool quiet = false, list = false, bisect = false, worker = false;
 };
-
-bool parseShard(const std::string& s, int& i, int& n) {
-    int used = 0;
-    if (std::sscanf(s.c_str(), "%d/%d%n", &i, &n, &used) != 2 || used != int(s.size())) return false;
-    return n >= 1 && i >= 0 && i < n;
-}
 
 std::vector<std::string> defaultPaths() {
     if (std::filesystem::is_directory("tests/cases")) return {"tests/cases"};
@@ -47,6 +65,12 @@ std::vector<std::string> defaultPaths() {
 int usage(const std::string& cmd, const std::string& msg) {
     std::fprintf(stderr, "lockstep %s: %s\n", cmd.c_str(), msg.c_str());
     return kBadInput;
+}
+
+std::string joined(const std::vector<std::string>& v, const std::string& sep = ", ") {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); i++) s += (i ? sep : "") + v[i];
+    return s;
 }
 
 class Progress {
@@ -68,254 +92,366 @@ private:
     bool quiet_, tty_;
 };
 
-Json environment(const backend_gl::GlBackend& gl, const backend_vk::VkBackend& vk, const std::string& shard) {
-    auto env = [](const char* k) { const char* v = std::getenv(k); return std::string(v ? v : "(unset)"); };
-    const core::DeviceInfo g = gl.device(), v = vk.device();
-    return Json{{"gl", {{"driver", g.driver}, {"renderer", g.renderer}, {"api", g.api}}},
-                {"vk", {{"driver", v.driver}, {"renderer", v.renderer}, {"api", v.api}}},
-                {"LP_NUM_THREADS", env("LP_NUM_THREADS")}, {"GALLIUM_DRIVER", env("GALLIUM_DRIVER")},
-                {"cpus", long(::sysconf(_SC_NPROCESSORS_ONLN))}, {"shard", shard}};
+std::string nowUtc() {
+    char b[32];
+    const std::time_t t = std::time(nullptr);
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    return b;
 }
 
-std::string flatName(const std::string& name) {
-    std::string n = name;
-    for (char& ch : n) if (ch == '/') ch = '~';
-    return n;
-}
-
-core::Status saveGlImage(const std::string& dir, const std::string& name, const core::Image& im) {
-    const std::string base = dir + "/" + flatName(name);
-    LOCKSTEP_TRY(core::writeColorPng(im, base + ".png"));
-    std::FILE* f = std::fopen((base + ".depth").c_str(), "wb");
-    if (!f) return core::Status::error(base + ".depth: cannot create");
-    const std::int32_t wh[2] = {im.width, im.height};
-    const bool ok = std::fwrite(wh, sizeof wh, 1, f) == 1 && std::fwrite(im.depth.data(), sizeof(float), im.depth.size(), f) == im.depth.size();
-    return std::fclose(f) == 0 && ok ? core::Status{} : core::Status::error(base + ".depth: write failed");
-}
-
-CaseResult runCase(const core::io::Case& c, const std::vector<core::io::Expectation>& expectations, const std::string& driver,
-                   backend_gl::GlBackend& gl, backend_vk::VkBackend& vk, const std::string& saveGl) {
-    CaseResult r;
-    r.name = c.name;
-    r.section = c.section;
-    r.file = c.file;
-    r.description = c.description;
-    core::Tolerance tol = c.tolerance;
-    r.toleranceSource = "case";
-    const core::io::Expectation* known = nullptr;
-    for (const auto& e : expectations)
-        if (e.caseName == c.name && (e.driver == "*" || e.driver == driver)) {
-            if (e.knownFailure) { known = &e; continue; }
-            tol = e.tolerance;
-            r.toleranceSource = "expectations: " + e.why + " (measured: " + e.measured + ")";
+// `git describe` of the source tree the binary was built from, read now; the configure-time value
+// when the tree is not there (an installed binary, a container without .git).
+std::string commitDescribe() {
+    const std::string dir = LOCKSTEP_SOURCE_DIR;
+    if (!dir.empty() && std::filesystem::exists(dir + "/.git")) {
+        const std::string cmd = "git -C '" + dir + "' describe --always --dirty --tags 2>/dev/null";
+        if (std::FILE* p = ::popen(cmd.c_str(), "r")) {
+            char b[256] = {0};
+            const bool got = std::fgets(b, sizeof b, p) != nullptr;
+            ::pclose(p);
+            std::string s = got ? b : "";
+            while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+            if (!s.empty()) return s;
         }
-    r.tolerance = tol.describe();
-    core::Image gi, vi;
-    const auto t0 = std::chrono::steady_clock::now();
-    core::Status s = gl.render(c.frame, gi);
-    const auto t1 = std::chrono::steady_clock::now();
-    r.glMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    if (!s) { r.status = "error"; r.message = "GL: " + s.message(); return r; }
-    if (!saveGl.empty())
-        if (core::Status w = saveGlImage(saveGl, c.name, gi); !w) { r.status = "error"; r.message = w.message(); return r; }
-    const std::size_t before = vk.validationMessageCount();
-    s = vk.render(c.frame, vi);
-    r.vkMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-    if (!s) { r.status = "error"; r.message = "Vulkan: " + s.message(); r.images["gl"] = base64(core::encodeColorPng(gi)); return r; }
-    const core::Comparison cmp = core::compare(gi, vi, tol);
-    for (int i = 0; i < 4; i++) r.maxChannelDiff[i] = cmp.maxChannelDiff[i];
-    r.colorPixelsDiffering = cmp.colorPixelsDiffering;
-    r.colorPixelsFailing = cmp.colorPixelsFailing;
-    r.maxDepthDiff = cmp.maxDepthDiff;
-    r.depthPixelsDiffering = cmp.depthPixelsDiffering;
-    r.depthPixelsFailing = cmp.depthPixelsFailing;
-    std::string why;
-    if (!cmp.colorPass) why += "colour beyond tolerance; ";
-    if (!cmp.depthPass) why += "depth beyond tolerance; ";
-    if (vk.validationMessageCount() != before) {
-        why += std::to_string(vk.validationMessageCount() - before) + " validation messages (first: " + vk.validationMessages()[before] + "); ";
     }
-    for (const auto& p : c.pixelProbes)
-        for (const core::Image* im : {&gi, &vi}) {
-            const std::uint8_t* px = im->pixel(p.x, p.y);
-            for (int ch = 0; ch < 4; ch++)
-                if (std::abs(int(px[ch]) - p.rgba[ch]) > p.tolerance) {
-                    char buf[200];
-                    std::snprintf(buf, sizeof buf, "%s pixel (%d,%d) is %d,%d,%d,%d, expected %d,%d,%d,%d ±%d", im == &gi ? "GL" : "VK", p.x, p.y,
-                                  px[0], px[1], px[2], px[3], p.rgba[0], p.rgba[1], p.rgba[2], p.rgba[3], p.tolerance);
-                    r.probeFailures.push_back(buf);
-                    break;
-                }
+    return LOCKSTEP_GIT_DESCRIBE;
+}
+
+std::string commandLine() {
+    std::string text;
+    if (!readRegularFile("/proc/self/cmdline", text, 1 << 20)) return "";
+    std::string out;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= text.size(); i++) {
+        if (i < text.size() && text[i] != '\0') continue;
+        if (i > start) {
+            std::string arg = text.substr(start, i - start);
+            if (arg.find_first_of(" \t'\"$") != std::string::npos) arg = "'" + arg + "'";
+            out += (out.empty() ? "" : " ") + arg;
         }
-    for (const auto& p : c.depthProbes)
-        for (const core::Image* im : {&gi, &vi}) {
-            const float d = im->depthAt(p.x, p.y);
-            if (!(std::fabs(d - p.value) <= p.tolerance)) {
-                char buf[200];
-                std::snprintf(buf, sizeof buf, "%s depth (%d,%d) is %.9g, expected %.9g ±%g", im == &gi ? "GL" : "VK", p.x, p.y, double(d), double(p.value), double(p.tolerance));
-                r.probeFailures.push_back(buf);
+        start = i + 1;
+    }
+    return out;
+}
+
+Json machine() {
+    Json m;
+    utsname u{};
+    if (::uname(&u) == 0) m["system"] = std::string(u.sysname) + " " + u.release + " " + u.machine, m["host"] = u.nodename;
+    std::ifstream cpu("/proc/cpuinfo");
+    for (std::string line; std::getline(cpu, line);)
+        if (line.rfind("model name", 0) == 0) { m["cpu"] = line.substr(line.find(':') + 2); break; }
+    m["cpus"] = long(::sysconf(_SC_NPROCESSORS_ONLN));
+    std::ifstream mem("/proc/meminfo");
+    for (std::string line; std::getline(mem, line);)
+        if (line.rfind("MemTotal:", 0) == 0) { long kb = 0; std::sscanf(line.c_str(), "MemTotal: %ld", &kb); m["memoryGiB"] = double(kb) / 1048576.0; break; }
+    return m;
+}
+
+// One selected case file: what the runner knows before rendering.
+struct Planned {
+    std::string file, name, section, description, text;
+    std::string problem;  // malformed or duplicate: reported as Crash, not run
+};
+
+core::Status findCases(const std::vector<std::string>& paths, std::vector<std::string>& files) {
+    try {
+        LOCKSTEP_TRY(core::io::findCaseFiles(paths, files));
+    } catch (const std::exception& e) {  // e.g. a symlink loop under a case folder
+        return core::Status::error("cannot list the cases in " + joined(paths) + ": " + e.what());
+    }
+    if (files.empty())
+        return core::Status::error("no case files (*.json other than expectations.json) found in " + joined(paths) +
+                                   " (searched recursively); a run with no cases is not a pass");
+    return {};
+}
+
+std::vector<Planned> plan(const std::vector<std::string>& files) {
+    std::vector<Planned> out;
+    std::map<std::string, std::string> firstFile;
+    for (const std::string& f : files) {
+        Planned p;
+        p.file = f;
+        std::filesystem::path rel(f);
+        p.name = rel.parent_path().filename().string() + "/" + rel.stem().string();
+        p.section = "(unreadable)";
+        core::io::Case c;
+        core::Status s;
+        try { s = core::io::loadCase(f, c); } catch (const std::exception& e) { s = core::Status::error(f + ": " + e.what()); }
+        if (!s) {
+            p.problem = "the case file cannot be read: " + s.message();
+            p.name += " (unreadable)";
+        } else {
+            p.name = c.name;
+            p.section = c.section;
+            p.description = c.description;
+            std::string text;
+            if (readRegularFile(f, text, 1 << 20)) p.text = text;
+            if (auto it = firstFile.find(c.name); it != firstFile.end()) {
+                p.problem = "duplicate case name '" + c.name + "': " + it->second + " already defines it; this file is not run";
+                p.name = c.name + " (duplicate in " + f + ")";
+            } else {
+                firstFile[c.name] = f;
             }
         }
-    if (!r.probeFailures.empty()) why += std::to_string(r.probeFailures.size()) + " probe(s) off; ";
-    if (why.empty()) {
-        r.status = cmp.colorExact() && cmp.depthExact() ? "exact" : "within";
-        if (known) {
-            r.status = "failed";
-            r.message = "passes now, but tests/cases/expectations.json lists it as a known failure: remove that entry";
-        }
-    } else if (known) {
-        r.status = "known";
-        r.message = "known failure: " + known->why + " (measured: " + known->measured + "); now: " + why.substr(0, why.size() - 2);
-        r.toleranceSource = "expectations: known failure";
-    } else {
-        r.status = "failed";
-        r.message = why.substr(0, why.size() - 2);
+        out.push_back(std::move(p));
     }
-    r.images["gl"] = base64(core::encodeColorPng(gi));
-    r.images["vk"] = base64(core::encodeColorPng(vi));
-    r.images["diff"] = base64(core::encodeDiffPng(gi, vi));
-    r.images["mask"] = base64(core::encodeErrorMaskPng(gi, vi, tol));
-    r.images["gl-depth"] = base64(core::encodeDepthPng(gi));
-    r.images["vk-depth"] = base64(core::encodeDepthPng(vi));
+    return out;
+}
+
+// The renderer check: the run must have loaded the driver and Mesa version it was meant to test.
+core::Status checkRenderer(const ConformArgs& a, const Json& env) {
+    const Json gl = env.value("gl", Json::object());
+    const std::string renderer = gl.value("renderer", ""), api = gl.value("api", "");
+    if (!a.expectRenderer.empty() && renderer.find(a.expectRenderer) == std::string::npos)
+        return core::Status::error("renderer check: expected a GL renderer containing '" + a.expectRenderer + "', the run loaded '" + renderer + "' (" + api + ")");
+    if (!a.expectMesa.empty() && mesaVersionOf(api) != a.expectMesa)
+        return core::Status::error("renderer check: expected Mesa " + a.expectMesa + ", the run loaded '" + api + "'");
+    return {};
+}
+
+CaseResult finalResult(const Planned& p, const PoolTask& t, const BaselineEntry* expected, const std::string& status) {
+    CaseResult r;
+    // Show the attempt that tells the story: the first failing one for a Flake, else the last.
+    const Attempt* shown = t.attempts.empty() ? nullptr : &t.attempts.back();
+    if (status == "Flake")
+        for (const Attempt& a : t.attempts) if (a.outcome != "pass") { shown = &a; break; }
+    if (shown && shown->result.is_object()) {
+        Json j = shown->result;
+        j["status"] = status;
+        if (core::Status s = fromJson(j, p.file, r); !s) r.message = "the worker's result cannot be read: " + s.message();
+    }
+    r.name = p.name;
+    r.section = p.section;
+    r.file = p.file;
+    r.description = p.description;
+    r.caseJson = p.text;
+    r.status = status;
+    r.attempts = Json::array();
+    r.wallMs = 0;
+    for (const Attempt& a : t.attempts) {
+        std::string msg = a.message;
+        if (msg.empty() && a.result.is_object()) msg = a.result.value("message", "");
+        r.attempts.push_back(Json{{"outcome", a.outcome}, {"ms", a.ms}, {"message", msg}});
+        r.wallMs += a.ms;
+    }
+    if (shown && !shown->message.empty()) r.message = shown->message;
+    if (expected) {
+        r.expected = expected->status;
+        r.expectedWhy = expected->why;
+        r.expectedSource = expected->source;
+    }
+    if (status == "Skip") r.message = "skipped: " + (expected ? expected->why : std::string());
+    else if (status == "ExpectedFail") r.message = "expected " + r.expected + ": " + r.expectedWhy + "; now: " + r.message;
+    else if (status == "UnexpectedPass") r.message = "passes now, but the baseline expects " + r.expected + " (" + r.expectedWhy + "): update the baseline";
+    else if (status == "Flake") {
+        std::string seq;
+        for (std::size_t i = 0; i < t.attempts.size(); i++) seq += (i ? ", " : "") + t.attempts[i].outcome;
+        r.message = "attempts: " + seq + (expected ? " (the baseline lists it as flaky: " + r.expectedWhy + ")" : "") + "; first failure: " + r.message;
+    } else if (expected && status != "Pass") r.message = "the baseline expects " + r.expected + ", got " + status + ": " + r.message;
+    if (status != "Pass" && status != "UnexpectedPass") r.match = "";
+    if (status == "Pass" && r.match.empty()) r.match = "exact";
     return r;
 }
 
-// --jobs N: run N children of this binary, each with --shard k/N, and merge their results.
-int runJobs(const ConformArgs& a, Results& merged) {
-    std::vector<pid_t> children;
-    std::vector<std::string> files;
-    const std::string tmp = std::filesystem::temp_directory_path() / ("lockstep-conform-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(tmp);
-    for (int k = 0; k < a.jobs; k++) {
-        const std::string out = tmp + "/results-" + std::to_string(k) + ".json";
-        files.push_back(out);
-        std::vector<std::string> argv = {"/proc/self/exe", "conform", "--quiet", "--results", out, "--shard", std::to_string(k) + "/" + std::to_string(a.jobs),
-                                         "--gl-driver", a.glDriver};
-        if (!a.expectations.empty()) { argv.push_back("--expectations"); argv.push_back(a.expectations); }
-        if (!a.saveGl.empty()) { argv.push_back("--save-gl"); argv.push_back(a.saveGl); }
-        for (const auto& p : a.paths) argv.push_back(p);
-        const pid_t pid = ::fork();
-        if (pid == 0) {
-            std::vector<char*> cargv;
-            for (auto& s : argv) cargv.push_back(s.data());
-            cargv.push_back(nullptr);
-            ::execv("/proc/self/exe", cargv.data());
-            std::_Exit(kFailure);
-        }
-        if (pid < 0) return usage("conform", "cannot start a job process");
-        children.push_back(pid);
-    }
-    int worst = kOk;
-    for (pid_t pid : children) {
-        int st = 0;
-        ::waitpid(pid, &st, 0);
-        const int code = WIFEXITED(st) ? WEXITSTATUS(st) : kFailure;
-        if (code != kOk && code != kMismatch) worst = code;
-    }
-    if (worst != kOk) { std::filesystem::remove_all(tmp); return worst; }
-    for (const auto& f : files) {
-        Results part;
-        if (core::Status s = readResultsJson(f, part); !s) { std::filesystem::remove_all(tmp); return usage("conform", s.message()); }
-        if (merged.environment.is_null()) merged.environment = part.environment;
-        merged.environment["jobs"] = a.jobs;
-        for (auto& c : part.cases) merged.cases.push_back(std::move(c));
-    }
-    std::sort(merged.cases.begin(), merged.cases.end(), [](const CaseResult& x, const CaseResult& y) { return x.file < y.file; });
-    std::filesystem::remove_all(tmp);
-    return kOk;
-}
-
-int finish(const ConformArgs& a, const Results& res) {
+int finish(const ConformArgs& a, const Results& res, const Configuration* config, const Baseline& base) {
     if (!a.results.empty())
         if (core::Status s = writeResultsJson(res, a.results); !s) return usage("conform", s.message());
     if (!a.report.empty()) {
         if (core::Status s = writeReport(res, a.report); !s) return usage("conform", s.message());
         if (!a.quiet) std::printf("report: %s/index.html (and results.json, junit.xml)\n", a.report.c_str());
     }
+    if (!a.updateBaseline.empty()) {
+        if (!config) return usage("conform", "--update-baseline: no case ran, so the configuration is not known");
+        Baseline old = base;
+        if (a.updateBaseline != a.baseline && std::filesystem::exists(a.updateBaseline))
+            if (core::Status s = loadBaseline(a.updateBaseline, old); !s) return usage("conform", s.message());
+        if (core::Status s = writeBaseline(a.updateBaseline, old, *config, res.cases, nowUtc()); !s) return usage("conform", s.message());
+        if (!a.quiet) std::printf("baseline: wrote %s\n", a.updateBaseline.c_str());
+    }
     bool failed = false;
-    for (const auto& c : res.cases) failed = failed || c.status == "failed" || c.status == "error";
+    for (const auto& c : res.cases) failed = failed || isFailureStatus(c.status);
     if (!a.quiet) {
         for (const auto& c : res.cases)
-            if (c.status == "failed" || c.status == "error") std::printf("FAILED %s: %s\n", c.name.c_str(), c.message.c_str());
+            if (c.status != "Pass") std::printf("%-14s %s: %s\n", c.status.c_str(), c.name.c_str(), c.message.substr(0, 300).c_str());
         std::printf("%s", summaryTable(res.cases).c_str());
     }
     return failed ? kMismatch : kOk;
 }
 
 int runConform(ConformArgs a) {
+    if (a.worker) return runWorker(WorkerOptions{a.glDriver, a.expectations, a.saveGl, a.bisect});
+    if (!a.suite.empty()) return runSuite(SuiteOptions{a.suite, a.suiteOut, a.shard, a.shardTotal, a.quiet});
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string date = nowUtc();
     if (a.paths.empty()) a.paths = defaultPaths();
     if (a.paths.empty()) return usage("conform", "no cases given and no tests/cases folder here");
-    int shardI = 0, shardN = 1;
-    if (!a.shard.empty() && !parseShard(a.shard, shardI, shardN)) return usage("conform", "--shard '" + a.shard + "': expected I/N with 0 <= I < N");
+    Shard shard;
+    std::string err;
+    if (!resolveShard(a.shard, a.shardTotal, [](const char* k) { return std::getenv(k); }, shard, err)) return usage("conform", err);
     if (a.jobs < 1 || a.jobs > 64) return usage("conform", "--jobs must be 1..64");
+    if (a.retries < 0 || a.retries > 10) return usage("conform", "--retries must be 0..10");
+    if (!(a.timeout > 0 && a.timeout <= 86400)) return usage("conform", "--timeout must be a number of seconds in (0, 86400]");
     backend_gl::GlDriver driver;
     if (core::Status s = backend_gl::parseGlDriver(a.glDriver, driver); !s) return usage("conform", "--gl-driver: " + s.message());
     std::vector<std::string> files;
-    if (core::Status s = core::io::findCaseFiles(a.paths, files); !s) return usage("conform", s.message());
+    if (core::Status s = findCases(a.paths, files); !s) return usage("conform", s.message());
     if (a.expectations.empty()) {
         for (const auto& p : a.paths) {
             const std::string e = (std::filesystem::is_directory(p) ? p : std::filesystem::path(p).parent_path().string()) + "/expectations.json";
             if (std::filesystem::is_regular_file(e)) { a.expectations = e; break; }
         }
     }
-    std::vector<core::io::Expectation> expectations;
-    if (!a.expectations.empty())
-        if (core::Status s = core::io::loadExpectations(a.expectations, expectations); !s) return usage("conform", s.message());
-
-    if (a.jobs > 1 && a.shard.empty()) {
-        Results res;
-        const int code = runJobs(a, res);
-        if (code != kOk) return code;
-        return finish(a, res);
+    if (!a.expectations.empty()) {  // checked here so that a bad file is exit 2 before any worker starts
+        Json j;
+        if (core::Status s = readJsonFile(a.expectations, j, 64u << 20); !s) return usage("conform", "--expectations: " + s.message());
+        std::vector<core::io::Expectation> ex;
+        core::Status s;
+        try { s = core::io::loadExpectations(a.expectations, ex); } catch (const std::exception& e) { s = core::Status::error(a.expectations + ": " + e.what()); }
+        if (!s) return usage("conform", s.message());
     }
-
-    // This process's share: case k belongs to shard k % N, in sorted file order.
+    Baseline base;
+    if (!a.baseline.empty())
+        if (core::Status s = loadBaseline(a.baseline, base); !s) return usage("conform", "--baseline: " + s.message());
+    std::vector<Results> history;
+    for (const auto& h : a.history) {
+        Results r;
+        if (core::Status s = readResultsJson(h, r); !s) return usage("conform", "--history: " + s.message());
+        history.push_back(std::move(r));
+    }
     if (!a.saveGl.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(a.saveGl, ec);
         if (ec) return usage("conform", "--save-gl '" + a.saveGl + "': cannot create folder");
     }
-    std::vector<core::io::Case> cases;
-    for (std::size_t k = 0; k < files.size(); k++) {
-        if (int(k % std::size_t(shardN)) != shardI) continue;
-        core::io::Case c;
-        if (core::Status s = core::io::loadCase(files[k], c); !s) return usage("conform", s.message());
-        cases.push_back(std::move(c));
+
+    // Every file is read (so that duplicate names are found across shards); this shard takes k mod N.
+    const std::vector<Planned> all = plan(files);
+    std::vector<Planned> mine;
+    for (std::size_t k = 0; k < all.size(); k++)
+        if (int(k % std::size_t(shard.count)) == shard.index) mine.push_back(all[k]);
+    if (a.list) {
+        for (const Planned& p : mine) std::printf("%s\t%s%s\n", p.name.c_str(), p.file.c_str(), p.problem.empty() ? "" : "\t(not run)");
+        return kOk;
     }
-    std::unique_ptr<backend_gl::GlBackend> gl;
-    if (core::Status s = backend_gl::createGlBackend(driver, gl); !s) { std::fprintf(stderr, "lockstep conform: GL: %s\n", s.message().c_str()); return kFailure; }
-    std::unique_ptr<backend_vk::VkBackend> vk;
-    backend_vk::VkOptions opt;
-    opt.validation = true;
-    if (core::Status s = backend_vk::createVkBackend(opt, vk); !s) { std::fprintf(stderr, "lockstep conform: Vulkan: %s\n", s.message().c_str()); return kFailure; }
+
+    std::vector<PoolTask> tasks(mine.size());
+    std::vector<const BaselineEntry*> expected(mine.size(), nullptr);
+    std::vector<std::string> statuses(mine.size());
+    std::map<std::string, BaselineEntry> entries;
+    std::vector<BaselineEntry> known(mine.size());  // expectations.json known failures, as entries
+    for (std::size_t i = 0; i < mine.size(); i++) {
+        tasks[i].file = mine[i].file;
+        if (!mine[i].problem.empty()) { tasks[i].done = true; tasks[i].attempts.push_back(Attempt{"crash", "", Json(), mine[i].problem, 0.0}); }
+    }
+    Json environment;
+    Configuration config;
+    bool haveConfig = false;
+    Progress progress(mine.size(), a.quiet);
+    std::size_t done = 0, failed = 0;
+    std::map<std::string, std::size_t> byFile;
+    for (std::size_t i = 0; i < mine.size(); i++) byFile[mine[i].file] = i;
+
+    PoolOptions po;
+    po.workerArgv = {"/proc/self/exe", "conform", "--worker", "--gl-driver", a.glDriver};
+    if (!a.expectations.empty()) { po.workerArgv.push_back("--expectations"); po.workerArgv.push_back(a.expectations); }
+    if (!a.saveGl.empty()) { po.workerArgv.push_back("--save-gl"); po.workerArgv.push_back(a.saveGl); }
+    if (a.bisect) po.workerArgv.push_back("--bisect");
+    po.jobs = a.jobs;
+    po.timeoutSeconds = a.timeout;
+    PoolCallbacks cb;
+    cb.hello = [&](const Json& env) -> core::Status {
+        environment = env;
+        LOCKSTEP_TRY(checkRenderer(a, env));
+        config = configurationOf(env, a.glDriver);
+        haveConfig = true;
+        entries = entriesFor(base, config);
+        for (std::size_t i = 0; i < mine.size(); i++) {
+            auto it = entries.find(mine[i].name);
+            if (it == entries.end()) continue;
+            expected[i] = &it->second;
+            if (it->second.status == "Skip" && !tasks[i].done) { tasks[i].done = true; statuses[i] = "Skip"; }
+        }
+        return {};
+    };
+    auto outcomes = [](const PoolTask& t) { std::vector<std::string> o; for (const auto& x : t.attempts) o.push_back(x.outcome); return o; };
+    cb.again = [&](const PoolTask& t) {
+        const std::size_t i = byFile[t.file];
+        if (!expected[i] && !t.attempts.empty() && !t.attempts.front().knownFailure.empty()) {
+            known[i] = BaselineEntry{mine[i].name, "Fail", t.attempts.front().knownFailure, a.expectations + ": known-failure"};
+            expected[i] = &known[i];
+        }
+        return wantsRetry(outcomes(t), expected[i], a.retries);
+    };
+    cb.finished = [&](const PoolTask& t) {
+        const std::size_t i = byFile[t.file];
+        statuses[i] = classify(outcomes(t), expected[i]);
+        done++;
+        if (isFailureStatus(statuses[i])) failed++;
+        progress.step(done, mine[i].name, failed);
+    };
+    std::string interruptedBy;
+    if (core::Status s = runPool(po, tasks, cb, interruptedBy); !s) {
+        std::fprintf(stderr, "lockstep %s\n", s.message().c_str());
+        return kFailure;
+    }
 
     Results res;
-    res.environment = environment(*gl, *vk, a.shard.empty() ? "0/1" : a.shard);
+    res.environment = environment.is_object() ? environment : Json::object();
+    res.environment["run"] = Json{{"date", date}, {"commit", commitDescribe()}, {"command", commandLine()},
+                                  {"durationMs", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()},
+                                  {"jobs", a.jobs}, {"retries", a.retries}, {"timeoutSeconds", a.timeout}};
+    res.environment["machine"] = machine();
+    if (shard.count > 1 || !a.shard.empty()) res.environment["shard"] = Json{{"index", shard.index}, {"count", shard.count}, {"source", shard.source}};
     res.environment["expectations"] = a.expectations;
-    Progress progress(cases.size(), a.quiet);
-    std::size_t failed = 0;
-    for (std::size_t i = 0; i < cases.size(); i++) {
-        res.cases.push_back(runCase(cases[i], expectations, a.glDriver, *gl, *vk, a.saveGl));
-        if (res.cases.back().status == "failed" || res.cases.back().status == "error") failed++;
-        progress.step(i + 1, cases[i].name, failed);
+    if (!a.baseline.empty()) res.environment["baseline"] = a.baseline;
+    if (haveConfig) res.environment["configuration"] = config.toJson();
+    std::size_t notRun = 0;
+    for (std::size_t i = 0; i < mine.size(); i++) {
+        if (!tasks[i].done) { notRun++; continue; }  // interrupted before it finished
+        std::string status = statuses[i];
+        if (status.empty()) status = classify(outcomes(tasks[i]), expected[i]);  // malformed or duplicate
+        res.cases.push_back(finalResult(mine[i], tasks[i], expected[i], status));
     }
-    return finish(a, res);
+    for (std::size_t i = 0; i < history.size(); i++) res.history.push_back(historyOf(history[i], a.history[i]));
+    if (!interruptedBy.empty()) {
+        res.environment["interrupted"] = true;
+        res.environment["interruptedBy"] = interruptedBy;
+        res.environment["notRun"] = notRun;
+        std::fprintf(stderr, "\nlockstep conform: interrupted by %s: %zu of %zu cases finished, writing what there is\n", interruptedBy.c_str(), res.cases.size(), mine.size());
+        finish(a, res, haveConfig ? &config : nullptr, base);
+        return 128 + (interruptedBy == "SIGINT" ? 2 : 15);
+    }
+    return finish(a, res, haveConfig ? &config : nullptr, base);
 }
 
 }  // namespace
 
 void addConform(CLI::App& app, int& result) {
     auto a = std::make_shared<ConformArgs>();
-    CLI::App* cmd = app.add_subcommand("conform", "Run declarative cases on both backends and compare them (docs/case-format.md)");
+    CLI::App* cmd = app.add_subcommand("conform", "Run declarative cases on both backends and compare them (docs/conformance.md)");
     cmd->add_option("CASES", a->paths, "case files or folders (default: tests/cases)");
     cmd->add_option("--report", a->report, "write index.html, results.json and junit.xml into this folder");
     cmd->add_option("--results", a->results, "write results.json to this file");
     cmd->add_option("--gl-driver", a->glDriver, "osmesa, softpipe, egl or zink")->capture_default_str();
-    cmd->add_option("--expectations", a->expectations, "known differences (default: expectations.json beside the cases)");
-    cmd->add_option("--jobs", a->jobs, "run in N processes")->capture_default_str();
-    cmd->add_option("--shard", a->shard, "run only shard I of N (I/N, 0-based): case k runs in shard k mod N, in sorted file order");
+    cmd->add_option("--expectations", a->expectations, "tolerance overrides and known failures (default: expectations.json beside the cases)");
+    cmd->add_option("--baseline", a->baseline, "expected failures, flakes and skips per configuration (docs/conformance.md)");
+    cmd->add_option("--update-baseline", a->updateBaseline, "write what this run saw into this baseline file (its configuration's entry)");
+    cmd->add_option("--retries", a->retries, "re-run a failing case up to N times: failed then passed is a Flake")->capture_default_str();
+    cmd->add_option("--timeout", a->timeout, "seconds per case attempt; a case that overruns is a Timeout")->capture_default_str();
+    cmd->add_option("--jobs", a->jobs, "worker processes")->capture_default_str();
+    cmd->add_option("--shard", a->shard, "I/N (0-based), gitlab (CI_NODE_INDEX/CI_NODE_TOTAL), k8s (JOB_COMPLETION_INDEX) or auto: case k runs in shard k mod N");
+    cmd->add_option("--shard-total", a->shardTotal, "the number of shards for --shard k8s (else LOCKSTEP_SHARD_TOTAL)");
+    cmd->add_flag("--list", a->list, "print the cases this shard would run, and run nothing");
+    cmd->add_flag("--bisect", a->bisect, "on a failure, find the first draw whose buffers differ and show its state");
+    cmd->add_option("--expect-renderer", a->expectRenderer, "fail (exit 3) unless the GL renderer string contains this");
+    cmd->add_option("--expect-mesa", a->expectMesa, "fail (exit 3) unless the GL driver is this Mesa version");
+    cmd->add_option("--history", a->history, "earlier results.json files, oldest first: the report shows what changed");
+    cmd->add_option("--suite", a->suite, "run every run of this suite file (docs/conformance.md)");
+    cmd->add_option("--suite-out", a->suiteOut, "folder for the suite's results (one subfolder per run)")->capture_default_str();
     cmd->add_flag("--quiet", a->quiet, "no progress bar or summary");
     cmd->add_option("--save-gl", a->saveGl, "also save each case's GL colour (PNG) and depth (raw float) into this folder");
+    cmd->add_flag("--worker", a->worker, "(internal) the worker process of a run")->group("");
     cmd->callback([a, &result] { result = runConform(*a); });
 
     auto lintPaths = std::make_shared<std::vector<std::string>>();
@@ -323,39 +459,51 @@ void addConform(CLI::App& app, int& result) {
     lint->add_option("CASES", *lintPaths, "case files or folders")->required();
     lint->callback([lintPaths, &result] {
         std::vector<std::string> files;
-        if (core::Status s = core::io::findCaseFiles(*lintPaths, files); !s) { result = usage("lint", s.message()); return; }
+        if (core::Status s = findCases(*lintPaths, files); !s) { result = usage("lint", s.message()); return; }
         int bad = 0;
-        for (const auto& f : files) {
-            core::io::Case c;
-            if (core::Status s = core::io::loadCase(f, c); !s) { std::fprintf(stderr, "%s\n", s.message().c_str()); bad++; }
-        }
+        for (const Planned& p : plan(files))
+            if (!p.problem.empty()) { std::fprintf(stderr, "%s\n", p.problem.c_str()); bad++; }
         std::printf("%zu case files, %d with errors\n", files.size(), bad);
         result = bad ? kBadInput : kOk;
     });
 
     auto merge = std::make_shared<std::vector<std::string>>();
+    auto hist = std::make_shared<std::vector<std::string>>();
     auto out = std::make_shared<std::string>();
     CLI::App* rep = app.add_subcommand("report", "Join results.json files of several shards into one report");
-    rep->add_option("--merge", *merge, "results.json files")->required();
+    rep->add_option("--merge", *merge, "results.json files of one run's shards")->required();
+    rep->add_option("--history", *hist, "results.json files of earlier runs, oldest first");
     rep->add_option("--out", *out, "folder for index.html, results.json and junit.xml")->required();
-    rep->callback([merge, out, &result] {
+    rep->callback([merge, hist, out, &result] {
         Results all;
         Json shards = Json::array();
         for (const auto& f : *merge) {
             Results r;
             if (core::Status s = readResultsJson(f, r); !s) { result = usage("report", s.message()); return; }
-            shards.push_back(r.environment);
+            if (all.environment.is_null()) all.environment = r.environment;
+            shards.push_back(Json{{"file", f}, {"shard", r.environment.value("shard", Json())}, {"run", r.environment.value("run", Json())},
+                                  {"machine", r.environment.value("machine", Json())}});
             for (auto& c : r.cases) all.cases.push_back(std::move(c));
         }
         std::sort(all.cases.begin(), all.cases.end(), [](const CaseResult& x, const CaseResult& y) { return x.file < y.file; });
-        for (std::size_t i = 1; i < all.cases.size(); i++)
-            if (all.cases[i].name == all.cases[i - 1].name) { result = usage("report", "case '" + all.cases[i].name + "' appears in more than one shard"); return; }
-        all.environment = Json{{"shards", shards}};
+        std::vector<std::string> names;
+        for (const auto& c : all.cases) names.push_back(c.name);
+        std::sort(names.begin(), names.end());
+        for (std::size_t i = 1; i < names.size(); i++)
+            if (names[i] == names[i - 1]) { result = usage("report", "case '" + names[i] + "' appears in more than one of the merged files"); return; }
+        if (all.environment.is_object()) all.environment.erase("shard");
+        else all.environment = Json::object();
+        all.environment["shards"] = shards;
+        for (const auto& h : *hist) {
+            Results r;
+            if (core::Status s = readResultsJson(h, r); !s) { result = usage("report", "--history: " + s.message()); return; }
+            all.history.push_back(historyOf(r, h));
+        }
         if (core::Status s = writeReport(all, *out); !s) { result = usage("report", s.message()); return; }
         std::printf("%s", summaryTable(all.cases).c_str());
         std::printf("report: %s/index.html\n", out->c_str());
         bool failed = false;
-        for (const auto& c : all.cases) failed = failed || c.status == "failed" || c.status == "error";
+        for (const auto& c : all.cases) failed = failed || isFailureStatus(c.status);
         result = failed ? kMismatch : kOk;
     });
 }

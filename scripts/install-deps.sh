@@ -12,6 +12,7 @@ pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libassimp-dev
   xvfb xauth python3
+  python3-yaml
 )
 
 missing=()

@@ -41,3 +41,10 @@ foreach(f ${case_files})
   endforeach()
 endforeach()
 add_test(NAME lint.cases COMMAND lockstep lint ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+
+# `lockstep conform` at scale: selections, statuses, baselines, timeouts, interrupts, shards (docs/conformance.md).
+add_test(NAME conform COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_conform.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/conform ${PROJECT_SOURCE_DIR})
+set_tests_properties(conform PROPERTIES ENVIRONMENT "${_env}")
+# deploy/: the Kubernetes Job, the GitHub workflow and the scripts they run, run here as N shards and merged.
+add_test(NAME deploy COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_deploy.py $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/deploy ${PROJECT_SOURCE_DIR})
+set_tests_properties(deploy PROPERTIES ENVIRONMENT "${_env}")

@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# `lockstep conform` as a conformance tester meets it: empty and malformed selections, bad JSON
+# inputs, every status transition, retries, timeouts, interrupts, baselines, shards and merging.
+# Usage: test_conform.sh LOCKSTEP_BINARY OUTPUT_DIR SOURCE_DIR
+set -u
+bin=$1; out=$2; src=$3
+rm -rf "$out"; mkdir -p "$out"
+fails=0; passes=0
+ok() { echo "ok   $1"; passes=$((passes+1)); }
+bad() { echo "FAIL $1"; [ -n "${2:-}" ] && [ -f "$2" ] && sed 's/^/  | /' "$2" | head -40; fails=$((fails+1)); }
+check() {  # check NAME EXPECTED_EXIT GREP_PATTERN -- ARGS...   (10-minute guard against a hang)
+  local name=$1 want=$2 pattern=$3; shift 4
+  local log="$out/$name.log"
+  timeout 600 "$bin" "$@" >"$log" 2>&1; local got=$?
+  if [ "$got" -ne "$want" ]; then bad "$name: exit $got, wanted $want" "$log"; return 1; fi
+  if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$log"; then bad "$name: output lacks /$pattern/" "$log"; return 1; fi
+  ok "$name"
+}
+# py NAME 'python asserting on results' FILE...: the script gets the parsed files as r[0], r[1], ...
+py() {
+  local name=$1 code=$2; shift 2
+  if python3 - "$@" >"$out/$name.py.log" 2>&1 <<PYEOF
+import json, sys
+r = [json.load(open(f)) for f in sys.argv[1:]]
+st = [{c["name"]: c for c in x.get("cases", [])} for x in r]
+$code
+PYEOF
+  then ok "$name"; else bad "$name" "$out/$name.py.log"; fi
+}
+
+# A small selection of real cases (4 files, about a second to render).
+cases=$out/cases
+mkdir -p "$cases/buffers"
+for f in clear_yellow cull_back depth_func_less cull_none; do cp "$src/tests/cases/buffers/$f.json" "$cases/buffers/"; done
+
+# --- empty and missing selections: never a green run ---
+mkdir -p "$out/empty"
+check empty_folder 2 "no case files .* found in .*empty" -- conform "$out/empty"
+check missing_folder 2 "no such file or folder" -- conform "$out/nowhere"
+
+# --- a malformed case and a duplicate name are reported; the rest still runs; the report is written ---
+mal=$out/malformed; mkdir -p "$mal/buffers"; cp "$cases"/buffers/*.json "$mal/buffers/"
+printf '{"name": "buffers/broken", "size": [32, 32], "clear": {"color": [1, 1, 0' > "$mal/buffers/broken.json"
+cp "$cases/buffers/cull_none.json" "$mal/buffers/zz_copy_of_cull_none.json"
+check malformed_runs_the_rest 1 "Crash" -- conform --report "$out/malformed-report" "$mal"
+py malformed_report 'c = r[0]["cases"]
+assert len(c) == 6, len(c)
+crash = [x for x in c if x["status"] == "Crash"]
+assert len(crash) == 2, [x["name"] for x in crash]
+assert any("broken.json" in x["message"] and "cannot be read" in x["message"] for x in crash), crash
+assert any("duplicate case name" in x["message"] and "buffers/cull_none" in x["message"] for x in crash), crash
+assert sum(x["status"] == "Pass" for x in c) == 4' "$out/malformed-report/results.json"
+[ -s "$out/malformed-report/index.html" ] && [ -s "$out/malformed-report/junit.xml" ] && ok malformed_report_files || bad malformed_report_files
+check lint_malformed 2 "broken.json" -- lint "$mal"
+
+# --- JSON inputs that must not hang or abort: overflow, a pipe, a folder, a symlink loop ---
+printf '{"lockstep-baseline": 1, "configurations": [{"expected": [{"case": "x", "status": "Fail", "why": 1e999}]}]}' > "$out/overflow-baseline.json"
+check baseline_overflow 2 "overflow-baseline.json:1:[0-9]+: not valid JSON \(number overflow" -- conform --baseline "$out/overflow-baseline.json" "$cases"
+printf '[{"case": "buffers/cull_back", "driver": "*", "tolerance": {"channelLsb": 1e999}, "measured": "m", "why": "w"}]' > "$out/overflow-expectations.json"
+check expectations_overflow 2 "overflow-expectations.json:1:[0-9]+: not valid JSON \(number overflow" -- conform --expectations "$out/overflow-expectations.json" "$cases"
+printf '{"environment": {}, "cases": [{"name": "a", "section": "s", "status": "Pass", "maxDepthDiff": 1e999}]}' > "$out/overflow-results.json"
+check results_overflow 2 "overflow-results.json:1:[0-9]+: not valid JSON" -- report --merge "$out/overflow-results.json" --out "$out/x"
+mkfifo "$out/fifo.json"
+check baseline_fifo 2 "fifo.json: not a regular file" -- conform --baseline "$out/fifo.json" "$cases"
+check results_fifo 2 "fifo.json: not a regular file" -- report --merge "$out/fifo.json" --out "$out/x"
+check results_folder 2 "empty: is a folder" -- report --merge "$out/empty" --out "$out/x"
+loop=$out/loop; mkdir -p "$loop"; cp "$cases/buffers/cull_none.json" "$loop/"; ln -s b.json "$loop/a.json"; ln -s a.json "$loop/b.json"
+check symlink_loop 2 "loop.*symbolic links.*loop/(a|b)\.json" -- conform "$loop"
+check suite_fifo 2 "fifo.json: not a regular file" -- conform --suite "$out/fifo.json"
+
+# --- every status: Pass, Fail, ExpectedFail, UnexpectedPass, Flake, Skip, Crash, Timeout ---
+st=$out/statuses; mkdir -p "$st/buffers"
+for f in clear_yellow cull_back depth_func_less cull_none cull_front depth_func_never depth_func_always depth_func_equal depth_mask_off; do cp "$src/tests/cases/buffers/$f.json" "$st/buffers/"; done
+cat > "$out/baseline.json" <<'JSON'
+{"lockstep-baseline": 1,
+ "configurations": [
+  {"match": {"gl-driver": "osmesa"},
+   "expected": [
+    {"case": "buffers/cull_back", "status": "Fail", "why": "a known failure (forced by the test hook)"},
+    {"case": "buffers/cull_none", "status": "Fail", "why": "listed as failing, but it passes"},
+    {"case": "buffers/depth_func_less", "status": "Skip", "why": "not run in this configuration"},
+    {"case": "buffers/depth_mask_off", "status": "Flake", "why": "listed as flaky: fails every time here, not held against the run"}]},
+  {"match": {"gl-driver": "egl"},
+   "expected": [{"case": "buffers/clear_yellow", "status": "Skip", "why": "another configuration: must not apply"}]}]}
+JSON
+export LOCKSTEP_CONFORM_TEST_HOOK="fail:buffers/cull_back,fail:buffers/cull_front,fail-once:buffers/depth_func_never,crash:buffers/depth_func_always,hang:buffers/depth_func_equal,fail:buffers/depth_mask_off"
+check statuses 1 "UnexpectedPass" -- conform --jobs 2 --retries 1 --timeout 3 --baseline "$out/baseline.json" --results "$out/statuses.json" "$st"
+py status_transitions 'c = st[0]
+want = {"buffers/clear_yellow": "Pass", "buffers/cull_back": "ExpectedFail", "buffers/cull_none": "UnexpectedPass",
+        "buffers/depth_func_less": "Skip", "buffers/cull_front": "Fail", "buffers/depth_func_never": "Flake",
+        "buffers/depth_func_always": "Crash", "buffers/depth_func_equal": "Timeout", "buffers/depth_mask_off": "Flake"}
+got = {k: v["status"] for k, v in c.items()}
+assert got == want, got
+att = {k: [a["outcome"] for a in v["attempts"]] for k, v in c.items()}
+assert att["buffers/depth_func_never"] == ["fail", "pass"], att
+assert att["buffers/cull_front"] == ["fail", "fail"], att          # retried once, failed again
+assert att["buffers/cull_back"] == ["fail"], att                   # an expected failure runs once
+assert att["buffers/depth_func_less"] == [], att                   # skipped: not run
+assert att["buffers/depth_func_always"] == ["crash", "crash"], att
+assert att["buffers/depth_func_equal"] == ["timeout", "timeout"], att
+assert "signal 6" in c["buffers/depth_func_always"]["message"], c["buffers/depth_func_always"]["message"]
+assert "--timeout" in c["buffers/depth_func_equal"]["message"]
+assert c["buffers/cull_back"]["expectedSource"].endswith("configurations[0].expected[0]")
+assert r[0]["environment"]["configuration"]["gl-driver"] == "osmesa"
+assert "shard" not in r[0]["environment"]' "$out/statuses.json"
+# --update-baseline writes what the run saw; with it the same run is green.
+check update_baseline 1 "baseline: wrote" -- conform --retries 1 --timeout 3 --baseline "$out/baseline.json" --update-baseline "$out/updated.json" "$st"
+py updated_baseline 'b = r[0]["configurations"]
+assert len(b) == 2, b                                               # the egl one kept; the osmesa one this run used is replaced
+mine = {e["case"]: e["status"] for e in b[-1]["expected"]}
+assert mine == {"buffers/cull_back": "Fail", "buffers/depth_func_less": "Skip", "buffers/cull_front": "Fail", "buffers/depth_func_never": "Flake",
+                "buffers/depth_func_always": "Crash", "buffers/depth_func_equal": "Timeout", "buffers/depth_mask_off": "Flake"}, mine
+assert b[-1]["match"]["gl-driver"] == "osmesa" and b[-1]["match"]["mesa"] != "unknown"' "$out/updated.json"
+check with_updated_baseline 0 "" -- conform --retries 1 --timeout 3 --baseline "$out/updated.json" --results "$out/statuses2.json" "$st"
+py updated_statuses 'got = {k: v["status"] for k, v in st[0].items()}
+assert got["buffers/cull_front"] == "ExpectedFail" and got["buffers/depth_func_always"] == "ExpectedFail" and got["buffers/depth_func_equal"] == "ExpectedFail", got' "$out/statuses2.json"
+unset LOCKSTEP_CONFORM_TEST_HOOK
+echo '{"lockstep-baseline":1,"configurations":[{"expected":[{"case":"a","status":"Broken","why":"w"}]}]}' > "$out/bad-status.json"
+check baseline_bad_status 2 "bad-status.json: configurations\[0\].expected\[0\].status: 'Broken' is not one of" -- conform --baseline "$out/bad-status.json" "$cases"
+
+# --- an interrupted run writes what it has, whole ---
+LOCKSTEP_CONFORM_TEST_HOOK="hang:buffers/clear_yellow" timeout 120 "$bin" conform --jobs 2 --timeout 100 --report "$out/interrupted" "$cases" >"$out/interrupt.log" 2>&1 &
+pid=$!
+for i in $(seq 1 100); do grep -q "cases, 0 failed\|cull_none" "$out/interrupt.log" 2>/dev/null && break; sleep 0.2; done
+sleep 3; kill -INT $pid; wait $pid; code=$?
+if [ "$code" -eq 130 ] && grep -q "interrupted by SIGINT" "$out/interrupt.log"; then ok interrupt_exit; else bad "interrupt_exit: exit $code" "$out/interrupt.log"; fi
+py interrupt_results 'e = r[0]["environment"]
+assert e["interrupted"] is True and e["interruptedBy"] == "SIGINT", e
+names = [c["name"] for c in r[0]["cases"]]
+assert "buffers/clear_yellow" not in names and len(names) == 3 and e["notRun"] == 1, (names, e["notRun"])' "$out/interrupted/results.json"
+ls "$out/interrupted" | grep -q tmp && bad interrupt_no_temp_files || ok interrupt_no_temp_files
+
+# --- shards: 1-based GitLab, 0-based Kubernetes and an explicit I/N give the same partition ---
+for i in 0 1 2; do
+  CI_NODE_INDEX=$((i+1)) CI_NODE_TOTAL=3 "$bin" conform --list --shard gitlab "$src/tests/cases" >"$out/gitlab-$i.txt" 2>&1
+  JOB_COMPLETION_INDEX=$i "$bin" conform --list --shard k8s --shard-total 3 "$src/tests/cases" >"$out/k8s-$i.txt" 2>&1
+  JOB_COMPLETION_INDEX=$i LOCKSTEP_SHARD_TOTAL=3 "$bin" conform --list --shard auto "$src/tests/cases" >"$out/auto-$i.txt" 2>&1
+  "$bin" conform --list --shard $i/3 "$src/tests/cases" >"$out/explicit-$i.txt" 2>&1
+  if cmp -s "$out/gitlab-$i.txt" "$out/explicit-$i.txt" && cmp -s "$out/k8s-$i.txt" "$out/explicit-$i.txt" && cmp -s "$out/auto-$i.txt" "$out/explicit-$i.txt" && [ -s "$out/explicit-$i.txt" ]; then
+    ok "shard_conventions_$i"; else bad "shard_conventions_$i" "$out/gitlab-$i.txt"; fi
+done
+"$bin" conform --list "$src/tests/cases" >"$out/all.txt"
+if [ "$(cat "$out"/explicit-*.txt | sort)" = "$(sort "$out/all.txt")" ] && [ "$(cat "$out"/explicit-*.txt | wc -l)" -eq "$(wc -l <"$out/all.txt")" ]; then
+  ok shard_partition; else bad shard_partition; fi
+check shard_gitlab_unset 2 "CI_NODE_INDEX and CI_NODE_TOTAL must both be set" -- conform --list --shard gitlab "$cases"
+CI_NODE_INDEX=0 CI_NODE_TOTAL=3 "$bin" conform --list --shard gitlab "$cases" >"$out/g0.log" 2>&1; [ $? -eq 2 ] && grep -q "1-based" "$out/g0.log" && ok shard_gitlab_zero || bad shard_gitlab_zero "$out/g0.log"
+JOB_COMPLETION_INDEX=0 "$bin" conform --list --shard k8s "$cases" >"$out/k0.log" 2>&1; [ $? -eq 2 ] && grep -q -- "--shard-total N or LOCKSTEP_SHARD_TOTAL" "$out/k0.log" && ok shard_k8s_total || bad shard_k8s_total "$out/k0.log"
+check shard_bad 2 "expected I/N" -- conform --shard 3/3 "$cases"
+
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]
