@@ -392,7 +392,8 @@ int runConform(ConformArgs a) {
     };
     std::string interruptedBy;
     if (core::Status s = runPool(po, tasks, cb, interruptedBy); !s) {
-        std::fprintf(stderr, "lockstep %s\n", s.message().c_str());
+        const std::string& m = s.message();
+        std::fprintf(stderr, "lockstep %s%s\n", m.rfind("conform: ", 0) == 0 ? "" : "conform: ", m.c_str());
         return kFailure;
     }
 

@@ -19,6 +19,7 @@
 #include "backend_vk/vk_backend.h"
 #include "core/image.h"
 #include "core/io/case_file.h"
+#include "core/trace.h"
 
 namespace lockstep::app {
 
@@ -143,7 +144,23 @@ Rendered renderBoth(const core::Frame& f, backend_gl::GlBackend& gl, backend_vk:
     return r;
 }
 
-// The first draw after which the buffers are beyond tolerance, rendering prefixes of the draws.
+// The calls of `with` that are not in its common prefix and suffix with `without`: what one more
+// draw added to a frame's call sequence (at most 300 lines).
+std::vector<std::string> addedCalls(const core::Trace& without, const core::Trace& with) {
+    const auto& a = without.calls;
+    const auto& b = with.calls;
+    std::size_t p = 0;
+    while (p < a.size() && p < b.size() && a[p] == b[p]) p++;
+    std::size_t s = 0;
+    while (s < a.size() - p && s < b.size() - p && a[a.size() - 1 - s] == b[b.size() - 1 - s]) s++;
+    std::vector<std::string> out(b.begin() + long(p), b.end() - long(s));
+    if (out.size() > 300) { out.resize(300); out.push_back("… (more calls)"); }
+    return out;
+}
+
+// The first draw after which the buffers are beyond tolerance, rendering prefixes of the draws;
+// then that draw's state and the calls each backend made for it (traced: the frame with the
+// draws before it, and with it).
 Json bisect(const core::Frame& frame, const core::Tolerance& tol, backend_gl::GlBackend& gl, backend_vk::VkBackend& vk) {
     for (std::size_t k = 1; k <= frame.draws.size(); k++) {
         core::Frame f = frame;
@@ -153,13 +170,23 @@ Json bisect(const core::Frame& frame, const core::Tolerance& tol, backend_gl::Gl
         const core::Comparison cmp = core::compare(r.gl, r.vk, tol);
         if (cmp.pass()) continue;
         const core::Draw& d = frame.draws[k - 1];
-        const Json state = drawState(d);
         Json worst;
         Json images{{"gl", base64(core::encodeColorPng(r.gl))}, {"vk", base64(core::encodeColorPng(r.vk))}, {"diff", base64(core::encodeDiffPng(r.gl, r.vk))}};
         if (auto dd = depthDiffPng(r.gl, r.vk, worst); !dd.empty()) images["depth-diff"] = base64(dd);
-        // The same Frame goes to both backends: each side's column is the state that backend was given.
-        return Json{{"draw", int(k - 1)}, {"draws", frame.draws.size()}, {"name", d.name}, {"gl", state}, {"vk", state},
-                    {"colorPixelsFailing", cmp.colorPixelsFailing}, {"depthPixelsFailing", cmp.depthPixelsFailing}, {"images", images}};
+        core::Frame before = frame;
+        before.draws.resize(k - 1);
+        core::Trace gl0, vk0, gl1, vk1;
+        gl.setTrace(&gl0); vk.setTrace(&vk0);
+        Rendered r0 = renderBoth(before, gl, vk);
+        gl.setTrace(&gl1); vk.setTrace(&vk1);
+        Rendered r1 = renderBoth(f, gl, vk);
+        gl.setTrace(nullptr); vk.setTrace(nullptr);
+        Json out{{"draw", int(k - 1)}, {"draws", frame.draws.size()}, {"name", d.name}, {"state", drawState(d)},
+                 {"colorPixelsFailing", cmp.colorPixelsFailing}, {"depthPixelsFailing", cmp.depthPixelsFailing},
+                 {"maxChannelDiff", Json{cmp.maxChannelDiff[0], cmp.maxChannelDiff[1], cmp.maxChannelDiff[2], cmp.maxChannelDiff[3]}},
+                 {"maxDepthDiff", cmp.maxDepthDiff}, {"worstDepth", worst}, {"images", images}};
+        if (r0.status && r1.status) { out["glCalls"] = addedCalls(gl0, gl1); out["vkCalls"] = addedCalls(vk0, vk1); }
+        return out;
     }
     return Json{{"note", "every prefix of the draws is within tolerance"}};
 }

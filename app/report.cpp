@@ -410,18 +410,28 @@ pre{font-size:11px;background:#f4f4f4;padding:6px;max-height:300px;overflow:auto
             h << "</table>";
         }
         probesHtml(h, c.probes);
-        if (c.bisect.is_object()) {
+        if (c.bisect.is_object() && !c.bisect.contains("draw")) {
+            h << "<div class=\"nums\"><b>bisect:</b> " << html(c.bisect.value("note", c.bisect.value("error", ""))) << "</div>";
+        } else if (c.bisect.is_object()) {
             const Json& b = c.bisect;
-            h << "<div class=\"nums\"><b>first divergent draw: " << b.value("draw", -1) << " of " << b.value("draws", 0) << " (\"" << html(b.value("name", ""))
-              << "\")</b>: after draws 0.." << b.value("draw", -1) << " the buffers are beyond tolerance (" << b.value("colorPixelsFailing", 0)
-              << " colour px, " << b.value("depthPixelsFailing", 0) << " depth px); after the draws before it they are within it.</div>";
-            h << "<table class=\"small\"><tr><th>draw state</th><th>GL (as issued by backend_gl)</th><th>Vulkan (as given to backend_vk)</th></tr>";
-            const Json gs = b.value("gl", Json::object()), vs = b.value("vk", Json::object());
-            for (auto it = gs.begin(); it != gs.end(); ++it) {
-                const std::string vv = vs.contains(it.key()) ? vs[it.key()].dump() : "";
-                h << "<tr><td>" << html(it.key()) << "</td><td>" << html(it.value().dump()) << "</td><td" << (vv == it.value().dump() ? "" : " class=\"bad\"") << ">" << html(vv) << "</td></tr>";
-            }
+            const int k = b.value("draw", -1);
+            h << "<div class=\"nums\"><b>first divergent draw: draw " << k << " (\"" << html(b.value("name", "")) << "\", 0-based) of " << b.value("draws", 0)
+              << "</b>: with draws 0.." << k << " the buffers are beyond tolerance (" << b.value("colorPixelsFailing", 0) << " colour px, max diff "
+              << html(b.value("maxChannelDiff", Json()).dump()) << "; " << b.value("depthPixelsFailing", 0) << " depth px, max diff "
+              << num(b.value("maxDepthDiff", 0.0)) << ")" << (k > 0 ? "; with draws 0.." + std::to_string(k - 1) + " they are within it" : "") << ".</div>";
+            h << "<table class=\"small\"><tr><th>draw state (the Frame both backends were given)</th><th></th></tr>";
+            const Json st = b.value("state", Json::object());
+            for (auto it = st.begin(); it != st.end(); ++it) h << "<tr><td>" << html(it.key()) << "</td><td>" << html(it.value().dump()) << "</td></tr>";
             h << "</table>";
+            if (b.contains("glCalls") || b.contains("vkCalls")) {
+                h << "<table class=\"small\"><tr><th>GL calls for this draw (backend_gl trace)</th><th>Vulkan calls for this draw (backend_vk trace)</th></tr><tr>";
+                for (const char* k : {"glCalls", "vkCalls"}) {
+                    h << "<td><pre>";
+                    for (const Json& line : b.value(k, Json::array())) h << html(line.is_string() ? line.get<std::string>() : line.dump()) << "\n";
+                    h << "</pre></td>";
+                }
+                h << "</tr></table>";
+            }
             std::map<std::string, std::string> bi;
             for (const char* k : {"gl", "vk", "diff", "depth-diff"}) if (b.contains("images") && b["images"].contains(k)) bi[k] = b["images"][k];
             imagesHtml(h, bi);

@@ -147,5 +147,60 @@ CI_NODE_INDEX=0 CI_NODE_TOTAL=3 "$bin" conform --list --shard gitlab "$cases" >"
 JOB_COMPLETION_INDEX=0 "$bin" conform --list --shard k8s "$cases" >"$out/k0.log" 2>&1; [ $? -eq 2 ] && grep -q -- "--shard-total N or LOCKSTEP_SHARD_TOTAL" "$out/k0.log" && ok shard_k8s_total || bad shard_k8s_total "$out/k0.log"
 check shard_bad 2 "expected I/N" -- conform --shard 3/3 "$cases"
 
+# --- the report: run block, anchors, probes (passing ones too), depth differences, first divergent draw ---
+# softpipe's depth differs from lavapipe's by one D24 step on cull_front's second quad: a real difference to look at.
+one=$out/one; mkdir -p "$one/buffers"; cp "$src/tests/cases/buffers/cull_front.json" "$src/tests/cases/buffers/clear_yellow.json" "$one/buffers/"
+check bisect_softpipe 1 "Fail +buffers/cull_front: depth beyond tolerance" -- conform --gl-driver softpipe --bisect --report "$out/one-report" "$one"
+py report_case_details 'c = st[0]["buffers/cull_front"]
+b = c["bisect"]
+assert b["draw"] == 1 and b["name"] == "cw" and b["draws"] == 2, b.get("draw")
+assert "glCullFace(GL_FRONT)" in b["glCalls"] and any(x.startswith("vkCmdDraw") for x in b["vkCalls"]), (b["glCalls"], b["vkCalls"])
+assert b["state"]["cull"] == "GL_FRONT" and "depth-diff" in b["images"]
+w = c["worstDepth"]
+assert len(w) == 8 and all(x["diff"] == abs(x["gl"] - x["vk"]) >= 1 for x in w), w
+assert "depth-diff" in c["images"] and c["depthPixelsDiffering"] > 0
+p = st[0]["buffers/clear_yellow"]["probes"]
+assert len(p) == 2 and all(x["glPass"] and x["vkPass"] for x in p), p             # passing probes are kept
+assert p[0]["gl"] == [255, 255, 0, 255] and p[1]["expectedD24"] == 16777215, p
+e = r[0]["environment"]
+assert e["run"]["commit"] not in ("", "unknown") and "conform --gl-driver softpipe --bisect" in e["run"]["command"], e["run"]
+assert e["run"]["date"].endswith("Z") and e["run"]["durationMs"] > 0 and c["wallMs"] > 0 and e["machine"]["cpus"] >= 1
+assert e["gl"]["renderer"] == "softpipe" and "shard" not in e' "$out/one-report/results.json"
+html=$out/one-report/index.html
+grep -q 'id="case-buffers/cull_front"' "$html" && grep -q 'href="#case-buffers/cull_front"' "$html" && grep -q "first divergent draw: draw 1" "$html" &&
+  grep -q "worst depth pixels" "$html" && grep -q "<th>commit</th>" "$html" && grep -q "case file</summary>" "$html" && ok report_html || bad report_html
+check sharded_env 0 "" -- conform --shard 0/2 --results "$out/shard0.json" "$one"
+py sharded_env_block 'assert r[0]["environment"]["shard"] == {"index": 0, "count": 2, "source": "--shard 0/2"}' "$out/shard0.json"
+# History: what changed since the last run.
+check history 1 "report:" -- report --merge "$out/statuses.json" --history "$out/statuses2.json" --out "$out/history-report"
+grep -q "Since the last run" "$out/history-report/index.html" && grep -A3 'href="#case-buffers/cull_front">buffers/cull_front</a></td><td>ExpectedFail</td>' "$out/history-report/index.html" | grep -q ">Fail<" &&
+  ok history_changes || bad history_changes
+
+# --- a suite: several runs with their own environment, baseline and result prefix; the renderer check ---
+mesa=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["environment"]["configuration"]["mesa"])' "$out/statuses.json")
+cat > "$out/suite.json" <<JSON
+{"lockstep-suite": 1, "cases": ["one"], "retries": 0,
+ "runs": [
+  {"name": "llvmpipe-t1", "gl-driver": "osmesa", "env": {"LP_NUM_THREADS": "1"}, "expect": {"renderer": "llvmpipe", "mesa": "$mesa"}},
+  {"name": "llvmpipe-t2", "gl-driver": "osmesa", "env": {"LP_NUM_THREADS": "2"}, "expect": {"renderer": "llvmpipe", "mesa": "$mesa"}},
+  {"name": "softpipe", "gl-driver": "softpipe", "baseline": "softpipe-baseline.json", "prefix": "sp", "expect": {"renderer": "softpipe"}},
+  {"name": "wrong-mesa", "gl-driver": "osmesa", "expect": {"mesa": "0.0"}}]}
+JSON
+cat > "$out/softpipe-baseline.json" <<'JSON'
+{"lockstep-baseline": 1, "configurations": [{"match": {"gl-driver": "softpipe"},
+  "expected": [{"case": "buffers/cull_front", "status": "Fail", "why": "softpipe rounds depth one D24 step differently from lavapipe"}]}]}
+JSON
+check suite 3 "wrong-mesa +3 +did not run" -- conform --suite "$out/suite.json" --suite-out "$out/suite-out"
+grep -q "renderer check: expected Mesa 0.0" "$out/suite.log" && ok suite_renderer_check || bad suite_renderer_check "$out/suite.log"
+py suite_runs 'a, b, s, summary = r
+assert a["environment"]["LP_NUM_THREADS"] == "1" and b["environment"]["LP_NUM_THREADS"] == "2", (a["environment"]["LP_NUM_THREADS"], b["environment"]["LP_NUM_THREADS"])
+assert {c["status"] for c in a["cases"]} == {"Pass"} and a["environment"]["gl"]["renderer"].startswith("llvmpipe")
+sp = {c["name"]: c["status"] for c in s["cases"]}
+assert sp == {"buffers/cull_front": "ExpectedFail", "buffers/clear_yellow": "Pass"}, sp
+assert s["environment"]["baseline"].endswith("softpipe-baseline.json")
+assert [x["exit"] for x in summary["runs"]] == [0, 0, 0, 3], summary' "$out/suite-out/llvmpipe-t1/results.json" "$out/suite-out/llvmpipe-t2/results.json" "$out/suite-out/sp/results.json" "$out/suite-out/suite.json"
+echo '{"lockstep-suite": 1, "runs": [{"name": "a b", "cases": ["x"]}]}' > "$out/bad-suite.json"
+check suite_bad_name 2 "bad-suite.json: runs\[0\].name: missing or not a word" -- conform --suite "$out/bad-suite.json"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
