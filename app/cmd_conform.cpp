@@ -420,7 +420,10 @@ int runConform(ConformArgs a) {
         res.environment["interruptedBy"] = interruptedBy;
         res.environment["notRun"] = notRun;
         std::fprintf(stderr, "\nlockstep conform: interrupted by %s: %zu of %zu cases finished, writing what there is\n", interruptedBy.c_str(), res.cases.size(), mine.size());
-        finish(a, res, haveConfig ? &config : nullptr, base);
+        ConformArgs partial = a;
+        if (!partial.updateBaseline.empty()) std::fprintf(stderr, "lockstep conform: --update-baseline: not written, the run is incomplete\n");
+        partial.updateBaseline.clear();
+        finish(partial, res, haveConfig ? &config : nullptr, base);
         return 128 + (interruptedBy == "SIGINT" ? 2 : 15);
     }
     return finish(a, res, haveConfig ? &config : nullptr, base);

@@ -170,6 +170,7 @@ int runSuite(const SuiteOptions& o) {
         else counts = l["exit"] == kFailure ? "did not run (renderer check or driver failure: see above)" : "no results";
         std::printf("%-24s %5d  %s\n", l["name"].get<std::string>().c_str(), l["exit"].get<int>(), counts.c_str());
     }
+    std::printf("reports: %s/<prefix>/index.html; summary: %s/suite.json\n", o.out.c_str(), o.out.c_str());
     const std::string tmp = o.out + "/suite.json.tmp";
     if (std::FILE* fp = std::fopen(tmp.c_str(), "wb")) {
         const std::string text = Json{{"suite", o.file}, {"runs", summary}}.dump(1);

@@ -305,6 +305,14 @@ pre{font-size:11px;background:#f4f4f4;padding:6px;max-height:300px;overflow:auto
     if (r.environment.contains("shards")) kv("shards", std::to_string(r.environment["shards"].size()) + " merged results.json");
     if (r.environment.contains("configuration")) kv("configuration", r.environment["configuration"].dump());
     kv("baseline", str(r.environment, "baseline"));
+    const Json gl = r.environment.value("gl", Json::object()), vk = r.environment.value("vk", Json::object());
+    const Json mach = r.environment.value("machine", Json::object());
+    if (!gl.empty()) kv("GL", str(gl, "renderer") + " — " + str(gl, "api") + " (" + str(gl, "driver") + ")");
+    if (!vk.empty()) kv("Vulkan", str(vk, "renderer") + " — " + str(vk, "api") + " (" + str(vk, "driver") + ")");
+    if (r.environment.contains("LP_NUM_THREADS")) kv("LP_NUM_THREADS", str(r.environment, "LP_NUM_THREADS"));
+    if (!mach.empty())
+        kv("machine", str(mach, "cpu") + ", " + mach.value("cpus", Json()).dump() + " CPUs, " + num(mach.value("memoryGiB", 0.0), "%.1f") + " GiB, " +
+                          str(mach, "system") + ", host " + str(mach, "host"));
     if (r.environment.value("interrupted", false))
         kv("INTERRUPTED", "the run was stopped by " + str(r.environment, "interruptedBy") + "; " + std::to_string(r.environment.value("notRun", 0)) + " cases did not run");
     h << "</table>";
@@ -381,8 +389,6 @@ pre{font-size:11px;background:#f4f4f4;padding:6px;max-height:300px;overflow:auto
     }
     h << "</tbody></table>";
 
-    h << "<h2>Environment</h2><div class=\"env\">" << html(r.environment.dump(2)) << "</div>";
-
     h << "<h2>Each case</h2>";
     for (const CaseResult& c : r.cases) {
         h << "<div class=\"case " << c.status << "\" id=\"" << html(anchor(c.name)) << "\" data-status=\"" << c.status << "\"><b>" << html(c.name)
@@ -439,6 +445,8 @@ pre{font-size:11px;background:#f4f4f4;padding:6px;max-height:300px;overflow:auto
         if (!c.caseJson.empty()) h << "<details><summary>case file</summary><pre>" << html(c.caseJson) << "</pre></details>";
         h << "</div>\n";
     }
+    h << "<h2>Environment</h2><details><summary>everything the run recorded (results.json \"environment\")</summary><div class=\"env\">"
+      << html(r.environment.dump(2)) << "</div></details>";
     h << R"HTML(<script>
 function show(w){for(const d of document.querySelectorAll('.case, #tab tbody tr')){const s=d.dataset.status;d.classList.toggle('hidden', w==='bad' && s==='Pass');}}
 document.querySelectorAll('#tab th').forEach((th,i)=>{th.style.cursor='pointer';th.onclick=()=>{const tb=document.querySelector('#tab tbody');

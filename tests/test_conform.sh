@@ -119,7 +119,8 @@ echo '{"lockstep-baseline":1,"configurations":[{"expected":[{"case":"a","status"
 check baseline_bad_status 2 "bad-status.json: configurations\[0\].expected\[0\].status: 'Broken' is not one of" -- conform --baseline "$out/bad-status.json" "$cases"
 
 # --- an interrupted run writes what it has, whole ---
-LOCKSTEP_CONFORM_TEST_HOOK="hang:buffers/clear_yellow" timeout 120 "$bin" conform --jobs 2 --timeout 100 --report "$out/interrupted" "$cases" >"$out/interrupt.log" 2>&1 &
+cp "$out/updated.json" "$out/kept.json"
+LOCKSTEP_CONFORM_TEST_HOOK="hang:buffers/clear_yellow" timeout 120 "$bin" conform --jobs 2 --timeout 100 --report "$out/interrupted" --update-baseline "$out/kept.json" "$cases" >"$out/interrupt.log" 2>&1 &
 pid=$!
 for i in $(seq 1 100); do grep -q "cases, 0 failed\|cull_none" "$out/interrupt.log" 2>/dev/null && break; sleep 0.2; done
 sleep 3; kill -INT $pid; wait $pid; code=$?
@@ -129,6 +130,7 @@ assert e["interrupted"] is True and e["interruptedBy"] == "SIGINT", e
 names = [c["name"] for c in r[0]["cases"]]
 assert "buffers/clear_yellow" not in names and len(names) == 3 and e["notRun"] == 1, (names, e["notRun"])' "$out/interrupted/results.json"
 ls "$out/interrupted" | grep -q tmp && bad interrupt_no_temp_files || ok interrupt_no_temp_files
+cmp -s "$out/kept.json" "$out/updated.json" && grep -q "update-baseline: not written" "$out/interrupt.log" && ok interrupt_keeps_baseline || bad interrupt_keeps_baseline "$out/interrupt.log"
 
 # --- shards: 1-based GitLab, 0-based Kubernetes and an explicit I/N give the same partition ---
 for i in 0 1 2; do
