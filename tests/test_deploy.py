@@ -59,6 +59,14 @@ check("gh_same_out", merge_step["env"]["LOCKSTEP_OUT"] == run_step["env"]["LOCKS
 uploads = [s for s in merge_wf["steps"] if str(s.get("uses", "")).startswith("actions/upload-artifact")]
 check("gh_report_artifact", uploads and uploads[0]["with"]["path"] == merge_step["env"]["LOCKSTEP_OUT"] + "/report", uploads)
 
+# --- the GitLab CI jobs ---
+gl = load_all("deploy/gitlab/conformance.gitlab-ci.yml")[0]
+n_gl = gl["conform"]["parallel"]
+check("gitlab_shard_command", gl["conform"]["script"][-1] == "deploy/run-shard.sh" and "LOCKSTEP_SHARD" not in gl["conform"].get("variables", {}), gl["conform"]["script"])
+check("gitlab_merge_command", gl["report"]["script"][-1] == "deploy/merge.sh" and gl["report"]["needs"] == ["conform"], gl["report"]["script"])
+check("gitlab_same_out", gl["report"]["variables"]["LOCKSTEP_OUT"] == gl["conform"]["variables"]["LOCKSTEP_OUT"])
+check("gitlab_build_like_github", [s["run"] for s in shard_job["steps"] if s.get("name") == "Build"] == [gl["conform"]["script"][1]])
+
 # --- the Dockerfile: Debian 12, builds lockstep, runs a shard ---
 docker = open(os.path.join(src, "deploy/Dockerfile")).read()
 check("docker_debian12", "\nFROM debian:12\n" in docker)
@@ -114,6 +122,17 @@ check("gh_shards_ran", codes == [0] * n_gh, codes)
 code = run([merge_step["run"]], dict(base_env, LOCKSTEP_OUT=gh_out), "gh-merge")
 check("gh_merge_ran", code == 0, code)
 same_as_single(os.path.join(gh_out, "report", "results.json"), "gh_merged_equals_single_run")
+gl_out = os.path.join(out, "gitlab")
+codes = [run([gl["conform"]["script"][-1]], dict(base_env, CI_NODE_INDEX=str(i + 1), CI_NODE_TOTAL=str(n_gl), LOCKSTEP_OUT=gl_out), "gitlab-%d" % i) for i in range(n_gl)]
+check("gitlab_shards_ran", codes == [0] * n_gl, codes)
+code = run([gl["report"]["script"][-1]], dict(base_env, LOCKSTEP_OUT=gl_out), "gitlab-merge")
+check("gitlab_merge_ran", code == 0, code)
+same_as_single(os.path.join(gl_out, "report", "results.json"), "gitlab_merged_equals_single_run")
+for i in range(n_gl):  # GitLab's 1-based node i+1 ran the cases of Kubernetes' 0-based index i
+    a = sorted(c["name"] for c in json.load(open(os.path.join(gl_out, "shard-%d" % i, "results.json")))["cases"])
+    b = sorted(c["name"] for c in json.load(open(os.path.join(k8s_out, "shard-%d" % i, "results.json")))["cases"])
+    check("gitlab_node_%d_is_k8s_index_%d" % (i + 1, i), a == b and a, (a, b))
+
 merged_env = json.load(open(os.path.join(gh_out, "report", "results.json")))["environment"]
 check("merged_names_shards", len(merged_env.get("shards", [])) == n_gh and "shard" not in merged_env, merged_env.get("shards"))
 
