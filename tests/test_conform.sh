@@ -114,6 +114,17 @@ assert b[-1]["match"]["gl-driver"] == "osmesa" and b[-1]["match"]["mesa"] != "un
 check with_updated_baseline 0 "" -- conform --retries 1 --timeout 3 --baseline "$out/updated.json" --results "$out/statuses2.json" "$st"
 py updated_statuses 'got = {k: v["status"] for k, v in st[0].items()}
 assert got["buffers/cull_front"] == "ExpectedFail" and got["buffers/depth_func_always"] == "ExpectedFail" and got["buffers/depth_func_equal"] == "ExpectedFail", got' "$out/statuses2.json"
+# A baseline Fail that crashes is reported as the Crash it is.
+echo '{"lockstep-baseline":1,"configurations":[{"expected":[{"case":"buffers/cull_none","status":"Fail","why":"w"}]}]}' > "$out/fail-baseline.json"
+LOCKSTEP_CONFORM_TEST_HOOK="crash:buffers/cull_none" "$bin" conform --retries 0 --baseline "$out/fail-baseline.json" --results "$out/other-kind.json" "$cases" >"$out/other-kind.log" 2>&1
+py expected_fail_other_kind 'c = st[0]["buffers/cull_none"]
+assert c["status"] == "Crash" and "the baseline expects Fail, got Crash" in c["message"], (c["status"], c["message"])' "$out/other-kind.json"
+# expectations.json "known-failure" entries act as a baseline Fail.
+echo '[{"case": "buffers/cull_none", "status": "known-failure", "measured": "m", "why": "a known defect"}]' > "$out/known.json"
+LOCKSTEP_CONFORM_TEST_HOOK="fail:buffers/cull_none" "$bin" conform --expectations "$out/known.json" --results "$out/known-fail.json" "$cases" >"$out/known-fail.log" 2>&1
+"$bin" conform --expectations "$out/known.json" --results "$out/known-pass.json" "$cases" >"$out/known-pass.log" 2>&1
+py known_failure_entries 'assert st[0]["buffers/cull_none"]["status"] == "ExpectedFail" and "a known defect" in st[0]["buffers/cull_none"]["message"]
+assert st[1]["buffers/cull_none"]["status"] == "UnexpectedPass", st[1]["buffers/cull_none"]["status"]' "$out/known-fail.json" "$out/known-pass.json"
 unset LOCKSTEP_CONFORM_TEST_HOOK
 echo '{"lockstep-baseline":1,"configurations":[{"expected":[{"case":"a","status":"Broken","why":"w"}]}]}' > "$out/bad-status.json"
 check baseline_bad_status 2 "bad-status.json: configurations\[0\].expected\[0\].status: 'Broken' is not one of" -- conform --baseline "$out/bad-status.json" "$cases"
