@@ -481,10 +481,23 @@ void addConform(CLI::App& app, int& result) {
     rep->callback([merge, hist, out, &result] {
         Results all;
         Json shards = Json::array();
+        std::string interrupted;
+        int notRun = 0, shardCount = 0;
+        std::set<int> haveShard;
         for (const auto& f : *merge) {
             Results r;
             if (core::Status s = readResultsJson(f, r); !s) { result = usage("report", s.message()); return; }
             if (all.environment.is_null()) all.environment = r.environment;
+            if (r.environment.value("interrupted", false)) {  // one interrupted shard makes the whole run incomplete
+                interrupted += (interrupted.empty() ? "" : ", ") + r.environment.value("interruptedBy", std::string("?")) + " (" + f + ")";
+                notRun += r.environment.value("notRun", 0);
+            }
+            if (const Json sh = r.environment.value("shard", Json()); sh.is_object()) {
+                const int n = sh.value("count", 1), i = sh.value("index", 0);
+                if (shardCount && n != shardCount) { result = usage("report", f + " is shard " + std::to_string(i) + " of " + std::to_string(n) + ", the others are of " + std::to_string(shardCount)); return; }
+                shardCount = n;
+                haveShard.insert(i);
+            }
             shards.push_back(Json{{"file", f}, {"shard", r.environment.value("shard", Json())}, {"run", r.environment.value("run", Json())},
                                   {"machine", r.environment.value("machine", Json())}});
             for (auto& c : r.cases) all.cases.push_back(std::move(c));
@@ -498,17 +511,35 @@ void addConform(CLI::App& app, int& result) {
         if (all.environment.is_object()) all.environment.erase("shard");
         else all.environment = Json::object();
         all.environment["shards"] = shards;
+        all.environment.erase("interrupted");
+        all.environment.erase("interruptedBy");
+        all.environment.erase("notRun");
+        if (!interrupted.empty()) {
+            all.environment["interrupted"] = true;
+            all.environment["interruptedBy"] = interrupted;
+            all.environment["notRun"] = notRun;
+        }
         for (const auto& h : *hist) {
             Results r;
             if (core::Status s = readResultsJson(h, r); !s) { result = usage("report", "--history: " + s.message()); return; }
             all.history.push_back(historyOf(r, h));
+        }
+        std::string missing;
+        for (int i = 0; i < shardCount; i++)
+            if (!haveShard.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+        if (!missing.empty()) {
+            all.environment["missingShards"] = "shards " + missing + " of " + std::to_string(shardCount) + " (0-based) are not among the merged files";
+            all.environment["interrupted"] = true;
+            all.environment["interruptedBy"] = all.environment.value("interruptedBy", std::string()) + (interrupted.empty() ? "" : "; ") + "missing shards " + missing;
         }
         if (core::Status s = writeReport(all, *out); !s) { result = usage("report", s.message()); return; }
         std::printf("%s", summaryTable(all.cases).c_str());
         std::printf("report: %s/index.html\n", out->c_str());
         bool failed = false;
         for (const auto& c : all.cases) failed = failed || isFailureStatus(c.status);
-        result = failed ? kMismatch : kOk;
+        if (!missing.empty()) std::fprintf(stderr, "lockstep report: incomplete: shards %s of %d (0-based) are missing\n", missing.c_str(), shardCount);
+        if (!interrupted.empty()) std::fprintf(stderr, "lockstep report: incomplete: %s was interrupted (%d cases did not run)\n", interrupted.c_str(), notRun);
+        result = failed || !missing.empty() || !interrupted.empty() ? kMismatch : kOk;
     });
 }
 

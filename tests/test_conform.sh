@@ -62,6 +62,7 @@ printf '{"environment": {}, "cases": [{"name": "a", "section": "s", "status": "P
 check results_overflow 2 "overflow-results.json:1:[0-9]+: not valid JSON" -- report --merge "$out/overflow-results.json" --out "$out/x"
 mkfifo "$out/fifo.json"
 check baseline_fifo 2 "fifo.json: not a regular file" -- conform --baseline "$out/fifo.json" "$cases"
+check expectations_fifo 2 "fifo.json: not a regular file" -- conform --expectations "$out/fifo.json" "$cases"
 check results_fifo 2 "fifo.json: not a regular file" -- report --merge "$out/fifo.json" --out "$out/x"
 check results_folder 2 "empty: is a folder" -- report --merge "$out/empty" --out "$out/x"
 loop=$out/loop; mkdir -p "$loop"; cp "$cases/buffers/cull_none.json" "$loop/"; ln -s b.json "$loop/a.json"; ln -s a.json "$loop/b.json"
@@ -141,6 +142,8 @@ assert e["interrupted"] is True and e["interruptedBy"] == "SIGINT", e
 names = [c["name"] for c in r[0]["cases"]]
 assert "buffers/clear_yellow" not in names and len(names) == 3 and e["notRun"] == 1, (names, e["notRun"])' "$out/interrupted/results.json"
 ls "$out/interrupted" | grep -q tmp && bad interrupt_no_temp_files || ok interrupt_no_temp_files
+check merge_interrupted 1 "incomplete: SIGINT .* was interrupted \(1 cases did not run\)" -- report --merge "$out/interrupted/results.json" --out "$out/merged-interrupted"
+grep -q "INTERRUPTED" "$out/merged-interrupted/index.html" && ok merge_keeps_interrupted || bad merge_keeps_interrupted
 cmp -s "$out/kept.json" "$out/updated.json" && grep -q "update-baseline: not written" "$out/interrupt.log" && ok interrupt_keeps_baseline || bad interrupt_keeps_baseline "$out/interrupt.log"
 
 # --- shards: 1-based GitLab, 0-based Kubernetes and an explicit I/N give the same partition ---
@@ -184,6 +187,7 @@ grep -q 'id="case-buffers/cull_front"' "$html" && grep -q 'href="#case-buffers/c
   grep -q "worst depth pixels" "$html" && grep -q "<th>commit</th>" "$html" && grep -q "case file</summary>" "$html" && ok report_html || bad report_html
 check sharded_env 0 "" -- conform --shard 0/2 --results "$out/shard0.json" "$one"
 py sharded_env_block 'assert r[0]["environment"]["shard"] == {"index": 0, "count": 2, "source": "--shard 0/2"}' "$out/shard0.json"
+check merge_missing_shard 1 "incomplete: shards 1 of 2 \(0-based\) are missing" -- report --merge "$out/shard0.json" --out "$out/merged-missing"
 # History: what changed since the last run.
 check history 1 "report:" -- report --merge "$out/statuses.json" --history "$out/statuses2.json" --out "$out/history-report"
 grep -q "Since the last run" "$out/history-report/index.html" && grep -A3 'href="#case-buffers/cull_front">buffers/cull_front</a></td><td>ExpectedFail</td>' "$out/history-report/index.html" | grep -q ">Fail<" &&
