@@ -17,3 +17,12 @@ if(LOCKSTEP_VIEWER)
   target_compile_definitions(lockstep PRIVATE LOCKSTEP_VIEWER=1)
   target_link_libraries(lockstep PRIVATE lockstep_viewer glfw)
 endif()
+# `lockstep conform`: worker processes, baselines, shards, suites (docs/conformance.md).
+target_sources(lockstep PRIVATE baseline.cpp conform_json.cpp conform_pool.cpp conform_shard.cpp conform_suite.cpp conform_worker.cpp)
+# The run block of a conformance report names the commit (read again at run time when the tree is there).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --tags OUTPUT_VARIABLE LOCKSTEP_GIT_DESCRIBE
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT LOCKSTEP_GIT_DESCRIBE)
+  set(LOCKSTEP_GIT_DESCRIBE "unknown")
+endif()
+target_compile_definitions(lockstep PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LOCKSTEP_GIT_DESCRIBE="${LOCKSTEP_GIT_DESCRIBE}")

@@ -13,6 +13,7 @@ pkgs=(
   libassimp-dev
   libimgui-dev
   xvfb xauth python3
+  python3-yaml
 )
 
 missing=()
