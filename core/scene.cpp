@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace lockstep::core {
 
@@ -17,6 +18,30 @@ double EvalContext::control(const std::string& name) const {
         return c.initial;
     }
     return 0.0;
+}
+
+Status checkControls(const Scene& scene, ControlValues& values, std::vector<std::string>& warnings) {
+    for (auto& [name, v] : values) {
+        const Control* c = nullptr;
+        for (const Control& k : scene.controls) if (k.name == name) c = &k;
+        if (!c) {
+            std::string names;
+            for (const Control& k : scene.controls) names += (names.empty() ? "" : ", ") + k.name;
+            return Status::error(name + ": " + scene.name + " has no such control (" + (names.empty() ? std::string("it has none") : "it has " + names) + ")");
+        }
+        char b[512];
+        if (!std::isfinite(v)) {
+            std::snprintf(b, sizeof b, "%s = %g: not a finite value (expected a number in %g..%g %s)", name.c_str(), v, c->min, c->max, c->unit.c_str());
+            return Status::error(b);
+        }
+        const double k = c->clamp(v);
+        if (k != v) {
+            std::snprintf(b, sizeof b, "%s = %g is outside %g..%g %s: clamped to %g", name.c_str(), v, c->min, c->max, c->unit.c_str(), k);
+            warnings.push_back(b);
+            v = k;
+        }
+    }
+    return {};
 }
 
 namespace {

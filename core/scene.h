@@ -22,7 +22,7 @@ struct Control {
     double min = 0.0, max = 1.0, initial = 0.0;
     double rate = 1.0;        // units per second when a key is held
     std::string keyDown, keyUp;  // key names for the viewer, e.g. "Left" / "Right"
-    double clamp(double v) const { return v < min ? min : (v > max ? max : v); }
+    double clamp(double v) const { return v != v ? initial : (v < min ? min : (v > max ? max : v)); }  // NaN: initial
 };
 using ControlValues = std::map<std::string, double>;
 
@@ -75,6 +75,11 @@ struct Scene {
     std::vector<Control> controls;
     double duration = 10.0;     // seconds of the characteristic animation loop
 };
+
+// Checks user-given control values before they reach a Frame: an unknown name or a value that is
+// not finite (NaN, infinity) is an error naming the control; a value outside [min, max] is
+// clamped in `values` with a warning that says to what. (evaluate() clamps too, silently.)
+Status checkControls(const Scene& scene, ControlValues& values, std::vector<std::string>& warnings);
 
 // Builds the Frame of `scene` at `time` with `values` for its controls (clamped to their ranges).
 // Lights with an empty modelview are placed in world space (specified under the view ops).

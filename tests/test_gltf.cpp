@@ -365,7 +365,7 @@ TEST(GltfImport, MalformedFilesAreRefusedWithFileAndPlace) {
         {"no-position.gltf", [](TestFile& f, const fs::path&) { f.doc["meshes"][0]["primitives"][0]["attributes"] = {{"NORMAL", 0}}; },
          {"meshes[0].primitives[0].attributes", "no POSITION"}},
         {"bad-mode.gltf", [](TestFile& f, const fs::path&) { f.doc["meshes"][0]["primitives"][0]["mode"] = 9; },
-         {"meshes[0].primitives[0].mode", "not a glTF primitive mode"}},
+         {"meshes[0].primitives[0].mode", "9 is not in 0..6"}},
         {"bad-scene.gltf", [](TestFile& f, const fs::path&) { f.doc["scene"] = 3; }, {"scene", "scene 3 does not exist"}},
         {"bad-mesh-ref.gltf", [](TestFile& f, const fs::path&) { f.doc["nodes"][0]["mesh"] = 5; }, {"nodes[0].mesh", "mesh 5 does not exist"}},
         {"anim-decreasing.gltf", [](TestFile& f, const fs::path&) {
@@ -386,7 +386,7 @@ TEST(GltfImport, MalformedFilesAreRefusedWithFileAndPlace) {
         {"not-json.gltf", [](TestFile&, const fs::path& d) { std::ofstream(d / "not-json.gltf") << "this is not JSON at all {"; },
          {"not valid JSON"}},
         {"json-array.gltf", [](TestFile&, const fs::path& d) { std::ofstream(d / "json-array.gltf") << "[1, 2, 3]"; },
-         {"top level is not an object"}},
+         {"a glTF file is a JSON object starting with"}},
     };
     const std::set<std::string> writesItself = {"inf-in-matrix.gltf", "not-json.gltf", "json-array.gltf"};
     for (const Bad& c : cases) {
@@ -443,7 +443,7 @@ TEST(GltfImport, TruncatedAndBrokenGlb) {
     Scene out;
     const Status st = io::importGltf((dir / "missing.gltf").string(), out);
     EXPECT_FALSE(st.ok());
-    EXPECT_NE(st.message().find("does not exist"), std::string::npos) << st.message();
+    EXPECT_NE(st.message().find("file not found"), std::string::npos) << st.message();
 }
 
 TEST(GltfImport, NormalisedIntegerQuaternionsStepAndCubicSpline) {

@@ -12,6 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/geometry.h"
+#include "core/io/limits.h"
+#include "core/io/load.h"
+#include "core/io/op_check.h"
 #include "core/models.h"
 #include "core/scene.h"
 
@@ -49,6 +52,7 @@ double number(const Json& j, const std::string& path) {
     if (!j.is_number()) fail(path, "expected a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail(path, "expected a finite number");
+    if (std::fabs(v) > 3.4028234663852886e38) fail(path, "the number " + j.dump() + " does not fit a float (|v| <= 3.4e38)");
     return v;
 }
 
@@ -139,6 +143,7 @@ Op parseOp(const Json& j, const std::string& path) {
         Op op;
         op.kind = k;
         for (int i = 0; i < n; i++) op.v[i] = number(j[i + 1], idx(path, i + 1));
+        if (const std::string why = opProblem(op); !why.empty()) fail(path, name + ": " + why);
         return op;
     }
     fail(idx(path, 0), "unknown op '" + name + "' (expected one of " + join(names) + ")");
@@ -580,13 +585,25 @@ struct Parser {
 
 }  // namespace
 
-Status parseCase(const std::string& textIn, const std::string& file, Case& out) {
-    Json root;
+// Parses JSON text with the depth limit checked first (deep nesting would exhaust the stack);
+// every nlohmann error (syntax, a number too large for a double such as 1e999) becomes a Status.
+static Status parseJson(const char* text, std::size_t size, const std::string& file, Json& out) {
+    const Limits limits;
+    if (std::size_t at = 0; !jsonDepthWithin(text, size, limits.jsonDepth, at))
+        return Status::error(file + ": JSON nests deeper than " + std::to_string(limits.jsonDepth) + " levels at byte " + std::to_string(at));
     try {
-        root = Json::parse(textIn);
+        out = Json::parse(text, text + size);
     } catch (const Json::parse_error& e) {
         return Status::error(file + ": not valid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+    } catch (const Json::exception& e) {
+        return Status::error(file + ": not valid JSON: " + e.what());
     }
+    return {};
+}
+
+Status parseCase(const std::string& textIn, const std::string& file, Case& out) {
+    Json root;
+    LOCKSTEP_TRY(parseJson(textIn.data(), textIn.size(), file, root));
     try {
         Case c;
         c.file = file;
@@ -602,15 +619,9 @@ Status parseCase(const std::string& textIn, const std::string& file, Case& out) 
 }
 
 Status loadCase(const std::string& path, Case& out) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return Status::error(path + ": not a readable file");
-    const auto size = std::filesystem::file_size(path, ec);
-    if (ec || size > (16u << 20)) return Status::error(path + ": too large for a case file (limit 16 MiB)");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Status::error(path + ": cannot open");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parseCase(ss.str(), path, out);
+    std::vector<unsigned char> bytes;
+    LOCKSTEP_TRY(readInputFile(path, 16u << 20, bytes));  // regular files only: a FIFO is refused, never read
+    return parseCase(std::string(bytes.begin(), bytes.end()), path, out);
 }
 
 Status findCaseFiles(const std::vector<std::string>& paths, std::vector<std::string>& files) {
@@ -618,13 +629,21 @@ Status findCaseFiles(const std::vector<std::string>& paths, std::vector<std::str
     for (const std::string& p : paths) {
         std::error_code ec;
         if (std::filesystem::is_directory(p, ec)) {
-            for (auto it = std::filesystem::recursive_directory_iterator(p, ec); !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
-                if (it->is_regular_file() && it->path().extension() == ".json" && it->path().filename() != "expectations.json")
-                    found.push_back(it->path().string());
+            for (auto it = std::filesystem::recursive_directory_iterator(p, ec); !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+                if (it->path().extension() != ".json" || it->path().filename() == "expectations.json") continue;
+                std::error_code fe;
+                if (it->is_regular_file(fe)) { found.push_back(it->path().string()); continue; }
+                // Not a regular file: a case name that is a directory, FIFO, dangling link or link loop is an error, not skipped.
+                if (it->is_directory(fe)) continue;
+                std::uint64_t size = 0;
+                LOCKSTEP_TRY(checkInputFile(it->path().string(), 16u << 20, size));
+            }
             if (ec) return Status::error(p + ": cannot list (" + ec.message() + ")");
         } else if (std::filesystem::is_regular_file(p, ec)) {
             found.push_back(p);
         } else {
+            std::uint64_t size = 0;
+            LOCKSTEP_TRY(checkInputFile(p, 16u << 20, size));
             return Status::error(p + ": no such file or folder");
         }
     }
@@ -635,14 +654,10 @@ Status findCaseFiles(const std::vector<std::string>& paths, std::vector<std::str
 }
 
 Status loadExpectations(const std::string& path, std::vector<Expectation>& out) {
-    std::ifstream in(path);
-    if (!in) return Status::error(path + ": cannot open");
+    std::vector<unsigned char> bytes;
+    LOCKSTEP_TRY(readInputFile(path, 16u << 20, bytes));  // regular files only: a FIFO is refused, never read
     Json root;
-    try {
-        root = Json::parse(in);
-    } catch (const Json::parse_error& e) {
-        return Status::error(path + ": not valid JSON at byte " + std::to_string(e.byte));
-    }
+    LOCKSTEP_TRY(parseJson(reinterpret_cast<const char*>(bytes.data()), bytes.size(), path, root));
     try {
         if (!root.is_array()) fail("", "expected an array of {case, driver, tolerance, measured, why}");
         std::vector<Expectation> list;
@@ -675,6 +690,8 @@ Status loadExpectations(const std::string& path, std::vector<Expectation>& out) 
         return {};
     } catch (const CaseError& e) {
         return Status::error(path + ": " + e.path + ": " + e.what);
+    } catch (const std::exception& e) {
+        return Status::error(path + ": " + e.what());
     }
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/limits.h"
 #include "core/scene.h"
 #include "core/status.h"
 
@@ -16,6 +17,10 @@ struct GltfImportOptions {
     bool useLockstepExtras = true;   // honour "extras": {"lockstep": ...} written by exportGltf
     bool computeFlatNormals = true;  // triangle primitives without NORMAL get face normals
     int maxNodeDepth = 64;           // deeper node hierarchies are refused (the GL limit is checked too)
+    Limits limits;                   // file size, memory, nodes, texture size, JSON depth (core/io/limits.h)
+    // Features of the file that are not applied (skins, morph targets, animations after the first,
+    // extensions, textures fixed-function cannot use): one message each. Null: discarded.
+    std::vector<std::string>* warnings = nullptr;
 };
 
 Status importGltf(const std::string& path, Scene& out, const GltfImportOptions& options);
@@ -28,6 +33,8 @@ struct ExportOptions {
 // Writes `scene` as .gltf (JSON, buffers embedded as base64 data URIs) or .glb (binary), chosen by
 // the extension of `path` (case-insensitive). Written whole or not at all (temporary file + rename).
 Status exportGltf(const Scene& scene, const std::string& path, const ExportOptions& options = {});
+// The same; `writeError` tells a failure to write the file (exit 4) from one to export the scene.
+Status exportGltf(const Scene& scene, const std::string& path, const ExportOptions& options, bool& writeError);
 
 // The times at which exportGltf samples the animation: duration * k / n, k = 0..n,
 // n = max(1, ceil(duration * sampleRate)); just {0} when the duration is not positive.

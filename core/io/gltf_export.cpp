@@ -6,7 +6,10 @@
 #include <stb_image_write.h>  // declarations only: libstb provides the implementation
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -323,6 +326,12 @@ std::vector<double> exportSampleTimes(const Scene& scene, const ExportOptions& o
 }
 
 Status exportGltf(const Scene& scene, const std::string& path, const ExportOptions& options) {
+    bool writeError = false;
+    return exportGltf(scene, path, options, writeError);
+}
+
+Status exportGltf(const Scene& scene, const std::string& path, const ExportOptions& options, bool& writeError) {
+    writeError = false;
     const std::string ext = lowerExt(path);
     if (ext != ".gltf" && ext != ".glb") return Status::error(path + ": the file name must end in .gltf or .glb");
     std::string bytes;
@@ -356,15 +365,19 @@ Status exportGltf(const Scene& scene, const std::string& path, const ExportOptio
         return Status::error(path + ": cannot export scene '" + scene.name + "': " + e.what());
     }
     const std::string tmp = path + ".partial";
+    writeError = true;  // from here on, every failure is the output's
     {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) return Status::error(path + ": cannot create " + tmp);
-        f.write(bytes.data(), std::streamsize(bytes.size()));
-        f.close();
-        if (!f) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            return Status::error(path + ": cannot write " + tmp);
+        std::FILE* f = std::fopen(tmp.c_str(), "wb");
+        if (!f) return Status::error(path + ": cannot create " + tmp + " (" + std::strerror(errno) + ")");
+        const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+        int err = wrote ? 0 : errno;
+        const bool flushed = std::fflush(f) == 0;
+        if (!flushed && !err) err = errno;
+        const bool closed = std::fclose(f) == 0;
+        if (!closed && !err) err = errno;
+        if (!wrote || !flushed || !closed) {
+            std::remove(tmp.c_str());
+            return Status::error(path + ": cannot write " + tmp + " (" + std::strerror(err ? err : EIO) + ")");
         }
     }
     std::error_code ec;
@@ -373,6 +386,7 @@ Status exportGltf(const Scene& scene, const std::string& path, const ExportOptio
         fs::remove(tmp, ec);
         return Status::error(path + ": cannot rename " + tmp + " to it (" + ec.message() + ")");
     }
+    writeError = false;
     return {};
 }
 

@@ -41,9 +41,7 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-constexpr std::uint64_t kMaxFileBytes = 1ull << 30;     // 1 GiB for the model and each external file
 constexpr std::uint64_t kMaxElements = 1ull << 24;      // per accessor (16 M)
-constexpr std::uint64_t kMaxPixels = 1ull << 26;        // per image
 constexpr int kGlChainLimit = 31;                       // GL's modelview stack: 32 matrices
 constexpr double kPi = 3.14159265358979323846;
 
@@ -57,22 +55,17 @@ public:
 
 // ---------------------------------------------------------------- files and the folder sandbox
 
-bool readFile(const fs::path& p, std::vector<unsigned char>& out, std::string& err) {
-    std::error_code ec;
-    if (fs::is_directory(p, ec)) { err = "is a directory"; return false; }
-    if (!fs::is_regular_file(p, ec)) { err = fs::exists(p, ec) ? "is not a regular file" : "does not exist"; return false; }
-    const auto size = fs::file_size(p, ec);
-    if (ec) { err = "cannot get its size (" + ec.message() + ")"; return false; }
-    if (size > kMaxFileBytes) { err = "is larger than " + str(kMaxFileBytes) + " bytes"; return false; }
-    std::ifstream f(p, std::ios::binary);
-    if (!f) { err = "cannot be opened"; return false; }
-    out.resize(std::size_t(size));
-    if (size > 0 && !f.read(reinterpret_cast<char*>(out.data()), std::streamsize(size))) { err = "cannot be read"; return false; }
-    return true;
+// An external file (buffer or image URI): regular, within the file size limit, read without blocking.
+bool readFile(const fs::path& p, std::uint64_t maxBytes, std::vector<unsigned char>& out, std::string& err) {
+    const Status s = readInputFile(p.string(), maxBytes, out);
+    if (s) return true;
+    err = s.message().substr(std::min(s.message().size(), p.string().size() + 2));  // the reason, without "PATH: "
+    return false;
 }
 
 struct Sandbox {
     fs::path base;  // canonical folder of the model file
+    std::uint64_t maxBytes = 0;  // Limits::fileBytes
     // The canonical form of `p` if it lies inside `base`, else empty.
     fs::path inside(const fs::path& p) const {
         std::error_code ec;
@@ -96,7 +89,7 @@ bool sbRead(std::vector<unsigned char>* out, std::string* err, const std::string
     const fs::path c = static_cast<Sandbox*>(user)->inside(file);
     std::string why;
     if (c.empty()) why = "resolves outside the model's folder";
-    else if (readFile(c, *out, why)) return true;
+    else if (readFile(c, static_cast<Sandbox*>(user)->maxBytes, *out, why)) return true;
     if (err) *err += "'" + file + "' " + why + "\n";
     return false;
 }
@@ -105,16 +98,28 @@ bool sbWrite(std::string* err, const std::string&, const std::vector<unsigned ch
     return false;
 }
 
+struct ImageContext {  // what the image callback charges against
+    const Limits* limits;
+    Budget* budget;
+};
+
 bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
-                 const unsigned char* bytes, int size, void*) {
+                 const unsigned char* bytes, int size, void* user) {
+    const ImageContext& ctx = *static_cast<ImageContext*>(user);
     const std::string where = "images[" + std::to_string(index) + "]";
     int w = 0, h = 0, comp = 0;
     if (!stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
         if (err) *err += where + ": not a decodable image (" + (stbi_failure_reason() ? stbi_failure_reason() : "unknown") + ")\n";
         return false;
     }
-    if (w <= 0 || h <= 0 || std::uint64_t(w) * std::uint64_t(h) > kMaxPixels) {
-        if (err) *err += where + ": image size " + std::to_string(w) + "x" + std::to_string(h) + " is not supported\n";
+    if (w <= 0 || h <= 0 || std::uint64_t(w) > ctx.limits->textureSide || std::uint64_t(h) > ctx.limits->textureSide) {
+        if (err) *err += where + ": image size " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the texture-side limit of " +
+                         std::to_string(ctx.limits->textureSide) + " (raise it with --limit texture-side=N)\n";
+        return false;
+    }
+    std::string why;
+    if (!ctx.budget->charge(std::uint64_t(w) * std::uint64_t(h) * 4, where + ": decoding the " + std::to_string(w) + "x" + std::to_string(h) + " image", why)) {
+        if (err) *err += why + "\n";
         return false;
     }
     unsigned char* px = stbi_load_from_memory(bytes, size, &w, &h, &comp, 4);
@@ -178,8 +183,8 @@ std::uint32_t rd32(const std::vector<unsigned char>& b, std::size_t at) {
     return v;  // little-endian hosts only (x86-64, aarch64)
 }
 
-// GLB container: header and chunk lengths against the file; returns the JSON chunk text.
-std::string glbJson(const std::vector<unsigned char>& b) {
+// GLB container: header and chunk lengths against the file; returns the JSON chunk's byte range.
+std::pair<std::size_t, std::size_t> glbJson(const std::vector<unsigned char>& b) {
     if (b.size() < 12) fail("GLB header", "truncated: the file has " + str(b.size()) + " bytes, the header needs 12");
     if (std::memcmp(b.data(), "glTF", 4) != 0) fail("GLB header", "magic is not 'glTF'");
     if (rd32(b, 4) != 2) fail("GLB header", "version " + str(rd32(b, 4)) + " is not 2");
@@ -197,7 +202,263 @@ std::string glbJson(const std::vector<unsigned char>& b) {
     } else if (next != length && next + 8 > length) {
         fail("GLB chunk 1", "truncated chunk header");
     }
-    return std::string(reinterpret_cast<const char*>(b.data()) + 20, std::size_t(jsonLen));
+    return {20, std::size_t(20 + jsonLen)};
+}
+
+// ---------------------------------------------------------------- the raw JSON, before tinygltf
+//
+// tinygltf silently drops a property of the wrong type ("bufferView": "x", "mesh": "0") or reads
+// a negative byteOffset as a huge one, and it indexes an image's bufferView into its buffer
+// without a bounds check. Every property the importer relies on is type-checked here first, with
+// its JSON path; references needed before the converter runs (image bufferViews) are
+// range-checked against the buffers' declared byteLength (tinygltf then makes each buffer exactly
+// that long, or fails).
+
+std::string shortDump(const json& j) {
+    std::string d = j.dump();
+    if (d.size() > 40) d = d.substr(0, 37) + "...";
+    return std::string(j.type_name()) + " " + d;
+}
+
+struct RawCheck {
+    const json& doc;
+    const Limits& limits;
+
+    static const json* member(const json& o, const char* key) {
+        auto it = o.find(key);
+        return it == o.end() ? nullptr : &*it;
+    }
+    // An index or count: an integer in [lo, hi] (hi within int32: tinygltf stores ints).
+    void integer(const json& o, const char* key, const std::string& where, std::int64_t lo, std::int64_t hi = INT32_MAX, bool required = false) {
+        const json* v = member(o, key);
+        const std::string w = where + "." + key;
+        if (!v) { if (required) fail(w, "is missing (required)"); return; }
+        if (!v->is_number_integer()) fail(w, "expected an integer, got " + shortDump(*v));
+        if (v->is_number_unsigned() ? v->get<std::uint64_t>() > std::uint64_t(hi) : (v->get<std::int64_t>() < lo || v->get<std::int64_t>() > hi)) {
+            if (!v->is_number_unsigned() && v->get<std::int64_t>() < 0 && lo == 0) fail(w, v->dump() + " is negative");
+            if (hi == INT64_MAX || (hi == INT32_MAX && !v->is_number_unsigned() && v->get<std::int64_t>() < lo))
+                fail(w, v->dump() + " is less than " + std::to_string(lo));
+            fail(w, v->dump() + " is not in " + std::to_string(lo) + ".." + std::to_string(hi));
+        }
+    }
+    void index(const json& o, const char* key, const std::string& where, bool required = false) { integer(o, key, where, 0, INT32_MAX, required); }
+    void number(const json& o, const char* key, const std::string& where) {
+        const json* v = member(o, key);
+        if (v && !v->is_number()) fail(where + "." + key, "expected a number, got " + shortDump(*v));
+    }
+    void numbers(const json& o, const char* key, const std::string& where) {
+        const json* v = member(o, key);
+        if (!v) return;
+        if (!v->is_array()) fail(where + "." + key, "expected an array of numbers, got " + shortDump(*v));
+        for (std::size_t i = 0; i < v->size(); i++)
+            if (!(*v)[i].is_number()) fail(where + "." + key + "[" + str(i) + "]", "expected a number, got " + shortDump((*v)[i]));
+    }
+    void indices(const json& o, const char* key, const std::string& where) {
+        const json* v = member(o, key);
+        if (!v) return;
+        if (!v->is_array()) fail(where + "." + key, "expected an array of indices, got " + shortDump(*v));
+        for (std::size_t i = 0; i < v->size(); i++) {
+            const json& e = (*v)[i];
+            if (!e.is_number_integer() || (!e.is_number_unsigned() && e.get<std::int64_t>() < 0) || (e.is_number_unsigned() && e.get<std::uint64_t>() > INT32_MAX))
+                fail(where + "." + key + "[" + str(i) + "]", "expected an index (a non-negative integer), got " + shortDump(e));
+        }
+    }
+    void string(const json& o, const char* key, const std::string& where, bool required = false) {
+        const json* v = member(o, key);
+        if (!v) { if (required) fail(where + "." + key, "is missing (required)"); return; }
+        if (!v->is_string()) fail(where + "." + key, "expected a string, got " + shortDump(*v));
+    }
+    void boolean(const json& o, const char* key, const std::string& where) {
+        const json* v = member(o, key);
+        if (v && !v->is_boolean()) fail(where + "." + key, "expected true or false, got " + shortDump(*v));
+    }
+    const json* object(const json& o, const char* key, const std::string& where) {
+        const json* v = member(o, key);
+        if (v && !v->is_object()) fail(where + "." + key, "expected an object, got " + shortDump(*v));
+        return v;
+    }
+    // doc[key]: absent, or an array of objects; calls f(element, "key[i]").
+    template <typename F>
+    void each(const json& o, const char* key, const std::string& where, F&& f) {
+        const json* v = member(o, key);
+        if (!v) return;
+        const std::string w = where.empty() ? key : where + "." + key;
+        if (!v->is_array()) fail(w, "expected an array, got " + shortDump(*v));
+        for (std::size_t i = 0; i < v->size(); i++) {
+            const std::string ew = w + "[" + str(i) + "]";
+            if (!(*v)[i].is_object()) fail(ew, "expected an object, got " + shortDump((*v)[i]));
+            f((*v)[i], ew, i);
+        }
+    }
+    void textureInfo(const json& m, const char* key, const std::string& where) {
+        if (const json* t = object(m, key, where)) {
+            index(*t, "index", where + "." + key, true);
+            index(*t, "texCoord", where + "." + key);
+            number(*t, "scale", where + "." + key);
+            number(*t, "strength", where + "." + key);
+        }
+    }
+
+    void run() {
+        // asset.version: "2.x"; minVersion, if given, at most 2.0.
+        const json* asset = object(doc, "asset", "");
+        if (!asset) fail("asset", "is missing (a glTF 2.0 file has \"asset\": {\"version\": \"2.0\"})");
+        string(*asset, "version", "asset", true);
+        const std::string version = (*asset)["version"].get<std::string>();
+        auto isTwo = [](const std::string& v, bool exactZero) {
+            if (v.size() < 3 || v[0] != '2' || v[1] != '.') return false;
+            for (std::size_t i = 2; i < v.size(); i++) if (!std::isdigit((unsigned char)v[i])) return false;
+            return !exactZero || v.substr(2).find_first_not_of('0') == std::string::npos;
+        };
+        if (!isTwo(version, false)) fail("asset.version", "'" + version + "' is not 2.x (Lockstep reads glTF 2.0)");
+        string(*asset, "minVersion", "asset");
+        if (asset->contains("minVersion") && !isTwo((*asset)["minVersion"].get<std::string>(), true))
+            fail("asset.minVersion", "'" + (*asset)["minVersion"].get<std::string>() + "' is newer than 2.0 (Lockstep reads glTF 2.0)");
+        index(doc, "scene", "");
+        if (const json* n = member(doc, "nodes"); n && n->is_array() && n->size() > limits.nodes)
+            fail("nodes", str(n->size()) + " nodes exceed the nodes limit of " + str(limits.nodes) + " (raise it with --limit nodes=N)");
+
+        std::vector<std::uint64_t> bufferLength;
+        each(doc, "buffers", "", [&](const json& b, const std::string& w, std::size_t) {
+            integer(b, "byteLength", w, 1, INT64_MAX, true);
+            string(b, "uri", w);
+            bufferLength.push_back(b["byteLength"].get<std::uint64_t>());
+        });
+        each(doc, "bufferViews", "", [&](const json& v, const std::string& w, std::size_t) {
+            index(v, "buffer", w, true);
+            integer(v, "byteOffset", w, 0, INT64_MAX);
+            integer(v, "byteLength", w, 1, INT64_MAX, true);
+            integer(v, "byteStride", w, 4, 252);
+            integer(v, "target", w, 0);
+        });
+        each(doc, "accessors", "", [&](const json& a, const std::string& w, std::size_t) {
+            index(a, "bufferView", w);
+            integer(a, "byteOffset", w, 0, INT64_MAX);
+            integer(a, "componentType", w, 0, INT32_MAX, true);
+            integer(a, "count", w, 1, INT64_MAX, true);
+            string(a, "type", w, true);
+            boolean(a, "normalized", w);
+            numbers(a, "min", w);
+            numbers(a, "max", w);
+            if (const json* sp = object(a, "sparse", w)) {
+                const std::string sw = w + ".sparse";
+                integer(*sp, "count", sw, 1, INT64_MAX, true);
+                for (const char* part : {"indices", "values"}) {
+                    const json* p = object(*sp, part, sw);
+                    if (!p) fail(sw + "." + part, "is missing (required)");
+                    index(*p, "bufferView", sw + "." + part, true);
+                    integer(*p, "byteOffset", sw + "." + part, 0, INT32_MAX);
+                    if (std::string(part) == "indices") integer(*p, "componentType", sw + "." + part, 0, INT32_MAX, true);
+                }
+            }
+        });
+        each(doc, "images", "", [&](const json& im, const std::string& w, std::size_t) {
+            string(im, "uri", w);
+            string(im, "mimeType", w);
+            index(im, "bufferView", w);
+            if (!im.contains("bufferView")) return;
+            // tinygltf reads the image's bytes straight from the buffer: check the range here.
+            const std::uint64_t bv = im["bufferView"].get<std::uint64_t>();
+            const json* views = member(doc, "bufferViews");
+            if (!views || bv >= views->size()) fail(w + ".bufferView", "bufferView " + str(bv) + " does not exist (" + str(views ? views->size() : 0) + " bufferViews)");
+            const json& v = (*views)[std::size_t(bv)];
+            const std::uint64_t b = v["buffer"].get<std::uint64_t>();
+            const std::string vw = "bufferViews[" + str(bv) + "]";
+            if (b >= bufferLength.size()) fail(vw + ".buffer", "buffer " + str(b) + " does not exist (" + str(bufferLength.size()) + " buffers)");
+            const std::uint64_t off = v.value("byteOffset", std::uint64_t(0)), len = v["byteLength"].get<std::uint64_t>();
+            if (off > bufferLength[b] || len > bufferLength[b] - off)
+                fail(vw, "byteOffset " + str(off) + " + byteLength " + str(len) + " exceeds buffers[" + str(b) + "] (" + str(bufferLength[b]) + " bytes), used by " + w);
+            if (len > std::uint64_t(INT32_MAX)) fail(vw + ".byteLength", str(len) + " bytes is too large for an image");
+        });
+        each(doc, "meshes", "", [&](const json& m, const std::string& w, std::size_t) {
+            numbers(m, "weights", w);
+            each(m, "primitives", w, [&](const json& p, const std::string& pw, std::size_t) {
+                const json* at = object(p, "attributes", pw);
+                if (!at) fail(pw + ".attributes", "is missing (required)");
+                for (auto it = at->begin(); it != at->end(); ++it)
+                    if (!it->is_number_integer() || (!it->is_number_unsigned() && it->get<std::int64_t>() < 0))
+                        fail(pw + ".attributes." + it.key(), "expected an accessor index, got " + shortDump(*it));
+                index(p, "indices", pw);
+                index(p, "material", pw);
+                integer(p, "mode", pw, 0, 6);
+                each(p, "targets", pw, [&](const json& t, const std::string& tw, std::size_t) {
+                    for (auto it = t.begin(); it != t.end(); ++it)
+                        if (!it->is_number_integer() || (!it->is_number_unsigned() && it->get<std::int64_t>() < 0))
+                            fail(tw + "." + it.key(), "expected an accessor index, got " + shortDump(*it));
+                });
+            });
+        });
+        each(doc, "nodes", "", [&](const json& n, const std::string& w, std::size_t) {
+            index(n, "mesh", w);
+            index(n, "camera", w);
+            index(n, "skin", w);
+            indices(n, "children", w);
+            for (const char* k : {"matrix", "translation", "rotation", "scale", "weights"}) numbers(n, k, w);
+            string(n, "name", w);
+        });
+        each(doc, "scenes", "", [&](const json& s, const std::string& w, std::size_t) { indices(s, "nodes", w); });
+        each(doc, "textures", "", [&](const json& t, const std::string& w, std::size_t) {
+            index(t, "source", w);
+            index(t, "sampler", w);
+        });
+        each(doc, "samplers", "", [&](const json& s, const std::string& w, std::size_t) {
+            for (const char* k : {"magFilter", "minFilter", "wrapS", "wrapT"}) integer(s, k, w, 0);
+        });
+        each(doc, "materials", "", [&](const json& m, const std::string& w, std::size_t) {
+            if (const json* pbr = object(m, "pbrMetallicRoughness", w)) {
+                const std::string pw = w + ".pbrMetallicRoughness";
+                numbers(*pbr, "baseColorFactor", pw);
+                number(*pbr, "metallicFactor", pw);
+                number(*pbr, "roughnessFactor", pw);
+                textureInfo(*pbr, "baseColorTexture", pw);
+                textureInfo(*pbr, "metallicRoughnessTexture", pw);
+            }
+            for (const char* k : {"normalTexture", "occlusionTexture", "emissiveTexture"}) textureInfo(m, k, w);
+            numbers(m, "emissiveFactor", w);
+            string(m, "alphaMode", w);
+            number(m, "alphaCutoff", w);
+            boolean(m, "doubleSided", w);
+        });
+        each(doc, "cameras", "", [&](const json& c, const std::string& w, std::size_t) {
+            string(c, "type", w, true);
+            for (const char* k : {"perspective", "orthographic"})
+                if (const json* p = object(c, k, w))
+                    for (const char* f : {"yfov", "znear", "zfar", "aspectRatio", "xmag", "ymag"}) number(*p, f, w + "." + k);
+        });
+        each(doc, "animations", "", [&](const json& a, const std::string& w, std::size_t) {
+            each(a, "channels", w, [&](const json& c, const std::string& cw, std::size_t) {
+                index(c, "sampler", cw, true);
+                const json* t = object(c, "target", cw);
+                if (!t) fail(cw + ".target", "is missing (required)");
+                index(*t, "node", cw + ".target");
+                string(*t, "path", cw + ".target", true);
+            });
+            each(a, "samplers", w, [&](const json& s, const std::string& sw, std::size_t) {
+                index(s, "input", sw, true);
+                index(s, "output", sw, true);
+                string(s, "interpolation", sw);
+            });
+        });
+        each(doc, "skins", "", [&](const json& s, const std::string& w, std::size_t) {
+            index(s, "inverseBindMatrices", w);
+            index(s, "skeleton", w);
+            indices(s, "joints", w);
+        });
+        for (const char* k : {"extensionsUsed", "extensionsRequired"}) {
+            const json* v = member(doc, k);
+            if (!v) continue;
+            if (!v->is_array()) fail(k, "expected an array of extension names, got " + shortDump(*v));
+            for (std::size_t i = 0; i < v->size(); i++)
+                if (!(*v)[i].is_string()) fail(std::string(k) + "[" + str(i) + "]", "expected an extension name, got " + shortDump((*v)[i]));
+        }
+    }
+};
+
+// The extensions the importer applies (docs/gltf-mapping.md); others are warned about, and a
+// required one that is not among them refuses the file (the glTF spec's rule).
+const std::set<std::string>& supportedExtensions() {
+    static const std::set<std::string> s = {"KHR_lights_punctual", "KHR_materials_unlit", "KHR_materials_emissive_strength", "KHR_materials_specular"};
+    return s;
 }
 
 // ---------------------------------------------------------------- the converter
@@ -284,7 +545,20 @@ struct Converter {
     bool extrasScene = false;                // the file was written by exportGltf
     std::vector<int> cameraNodes, lightNodes;  // in scene traversal order
 
-    Converter(const tinygltf::Model& model, const json& d, const GltfImportOptions& o) : m(model), doc(d), opt(o) {}
+    Budget& budget;
+    std::vector<std::string> warnings;       // in the order found, each once
+    std::set<std::string> warned;
+
+    Converter(const tinygltf::Model& model, const json& d, const GltfImportOptions& o, Budget& b) : m(model), doc(d), opt(o), budget(b) {}
+
+    // One warning per key (a feature of the file that is not applied).
+    void warn(const std::string& key, const std::string& text) {
+        if (warned.insert(key).second) warnings.push_back(text);
+    }
+    void charge(std::uint64_t bytes, const std::string& what) {
+        std::string why;
+        if (!budget.charge(bytes, what, why)) throw Fail(why);
+    }
 
     const json* extras(const char* section, std::size_t i) const {  // doc[section][i].extras.lockstep
         if (!opt.useLockstepExtras) return nullptr;
@@ -296,6 +570,52 @@ struct Converter {
         if (x == e.end() || !x->is_object()) return nullptr;
         auto l = x->find("lockstep");
         return l == x->end() || !l->is_object() ? nullptr : &*l;
+    }
+
+    // ---- what is not applied: one warning each (docs/gltf-mapping.md lists them)
+    void warnUnapplied() {
+        for (std::size_t i = 0; i < m.skins.size(); i++)
+            warn("skin" + str(i), "skins[" + str(i) + "]" + (m.skins[i].name.empty() ? "" : " ('" + m.skins[i].name + "')") +
+                                      " is not applied: skinned meshes are drawn in their bind pose at every time");
+        for (std::size_t i = 0; i < m.meshes.size(); i++) {
+            const tinygltf::Mesh& gm = m.meshes[i];
+            for (std::size_t k = 0; k < gm.primitives.size(); k++)
+                if (!gm.primitives[k].targets.empty())
+                    warn("targets" + str(i) + "/" + str(k), "meshes[" + str(i) + "].primitives[" + str(k) + "].targets: " + str(gm.primitives[k].targets.size()) +
+                                                            " morph targets are not applied (the base shape is drawn)");
+            if (!gm.weights.empty()) warn("weights" + str(i), "meshes[" + str(i) + "].weights: default morph target weights are not applied (the base shape is drawn)");
+        }
+        for (std::size_t i = 0; i < m.nodes.size(); i++)
+            if (!m.nodes[i].weights.empty()) warn("nodeweights" + str(i), "nodes[" + str(i) + "].weights: morph target weights are not applied");
+        for (std::size_t a = 1; a < m.animations.size(); a++)
+            warn("anim" + str(a), "animations[" + str(a) + "]" + (m.animations[a].name.empty() ? "" : " ('" + m.animations[a].name + "')") +
+                                      " is not played: Lockstep plays the first animation only");
+        std::set<std::string> exts;
+        if (const json* used = RawCheck::member(doc, "extensionsUsed"))
+            for (const json& e : *used) exts.insert(e.get<std::string>());
+        auto scan = [&](const json& o) {
+            if (!o.is_object() || !o.contains("extensions") || !o["extensions"].is_object()) return;
+            for (auto it = o["extensions"].begin(); it != o["extensions"].end(); ++it) exts.insert(it.key());
+        };
+        scan(doc);
+        for (auto it = doc.begin(); it != doc.end(); ++it)
+            if (it->is_array())
+                for (const json& e : *it) {
+                    scan(e);
+                    if (e.is_object() && e.contains("primitives") && e["primitives"].is_array())
+                        for (const json& p : e["primitives"]) scan(p);
+                }
+        for (const std::string& e : exts)
+            if (!supportedExtensions().count(e)) warn("ext" + e, "extension " + e + " is not supported: it is ignored");
+        for (std::size_t i = 0; i < m.materials.size(); i++) {
+            const tinygltf::Material& mt = m.materials[i];
+            const std::string mw = "materials[" + str(i) + "]";
+            if (mt.normalTexture.index >= 0) warn("normal" + str(i), mw + ".normalTexture is not applied (fixed-function lighting has no normal maps)");
+            if (mt.occlusionTexture.index >= 0) warn("occlusion" + str(i), mw + ".occlusionTexture is not applied (fixed-function lighting has no occlusion maps)");
+            if (mt.emissiveTexture.index >= 0) warn("emissive" + str(i), mw + ".emissiveTexture is not applied (only emissiveFactor is)");
+            if (mt.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0)
+                warn("mr" + str(i), mw + ".pbrMetallicRoughness.metallicRoughnessTexture is not applied (only the metallic and roughness factors are)");
+        }
     }
 
     // ---- accessors
@@ -333,6 +653,7 @@ struct Converter {
         Values out;
         out.count = a.count;
         out.nc = nc;
+        charge(std::uint64_t(a.count) * std::uint64_t(nc) * sizeof(double), where + ": decoding " + str(a.count) + " elements");
         const std::uint64_t elem = std::uint64_t(cs) * std::uint64_t(nc);
         if (a.bufferView >= 0) {
             const tinygltf::BufferView* bv = nullptr;
@@ -501,6 +822,7 @@ struct Converter {
         const std::string iw = "images[" + std::to_string(t.source) + "]";
         if (im.image.empty() || im.component != 4 || im.bits != 8 || std::size_t(im.width) * std::size_t(im.height) * 4 != im.image.size())
             fail(iw, "has no decoded RGBA8 pixels (missing or undecodable image data)");
+        charge(im.image.size(), tw + ": the texture's copy of " + iw);
         Texture tex;
         tex.name = im.name.empty() ? (im.uri.rfind("data:", 0) == 0 ? iw : im.uri) : im.name;
         tex.width = im.width;
@@ -515,8 +837,14 @@ struct Converter {
                     case -1: return Texture::Filter::Linear;
                     case 9728: return Texture::Filter::Nearest;
                     case 9729: return Texture::Filter::Linear;
-                    case 9984: case 9986: if (min) return Texture::Filter::Nearest; break;  // mipmaps dropped
-                    case 9985: case 9987: if (min) return Texture::Filter::Linear; break;
+                    case 9984: case 9986:
+                        if (!min) break;
+                        warn("mip" + sw, sw + "." + field + " " + std::to_string(f) + ": mipmaps are not used (filtered as NEAREST)");
+                        return Texture::Filter::Nearest;
+                    case 9985: case 9987:
+                        if (!min) break;
+                        warn("mip" + sw, sw + "." + field + " " + std::to_string(f) + ": mipmaps are not used (filtered as LINEAR)");
+                        return Texture::Filter::Linear;
                 }
                 fail(sw + "." + field, std::to_string(f) + " is not a glTF filter");
             };
@@ -680,6 +1008,7 @@ struct Converter {
         const std::vector<int> floatish{5126, 5120, 5121, 5122, 5123};
         const Values P = read(pos->second, pw + ".attributes.POSITION", {{TINYGLTF_TYPE_VEC3}, floatish});
         const std::size_t nv = P.count;
+        charge(std::uint64_t(nv) * sizeof(glm::vec4), pw + ": " + str(nv) + " positions");
         mesh.positions.resize(nv);
         for (std::size_t i = 0; i < nv; i++) mesh.positions[i] = glm::vec4(float(P.at(i, 0)), float(P.at(i, 1)), float(P.at(i, 2)), 1.0f);
         auto sameCount = [&](const Values& v, const std::string& attr) {
@@ -699,6 +1028,9 @@ struct Converter {
         }
         const MatInfo mat = material(p.material, pw + ".material");
         const int texSet = mat.textureIndex >= 0 ? mat.texCoord : 0;
+        for (const auto& [attr, acc] : p.attributes)
+            if (attr != "POSITION" && attr != "NORMAL" && attr != "COLOR_0" && attr != "TEXCOORD_" + std::to_string(texSet))
+                warn("attr" + attr, pw + ".attributes." + attr + " is not applied (fixed-function GL draws with POSITION, NORMAL, COLOR_0 and one TEXCOORD)");
         bool haveUv = false;
         if (auto a = p.attributes.find("TEXCOORD_" + std::to_string(texSet)); a != p.attributes.end()) {
             const Values T = read(a->second, pw + ".attributes.TEXCOORD_" + std::to_string(texSet), {{TINYGLTF_TYPE_VEC2}, floatish});
@@ -708,6 +1040,7 @@ struct Converter {
         }
         auto readIndices = [&](int acc, const std::string& use) {
             const Values I = read(acc, use, {{TINYGLTF_TYPE_SCALAR}, {5121, 5123, 5125}, true, false});
+            charge(std::uint64_t(I.count) * 4, use + ": " + str(I.count) + " indices");
             std::vector<std::uint32_t> out(I.count);
             for (std::size_t i = 0; i < I.count; i++) {
                 const double v = I.v[i];
@@ -743,7 +1076,10 @@ struct Converter {
         RenderState& st = info.state;
         const bool triangles = mesh.mode == Prim::Triangles || mesh.mode == Prim::TriangleStrip || mesh.mode == Prim::TriangleFan;
         if (!fromExtras) {
-            if (mesh.normals.empty() && triangles && opt.computeFlatNormals) flatNormals(mesh);
+            if (mesh.normals.empty() && triangles && opt.computeFlatNormals) {
+                charge(std::uint64_t(mesh.vertexCount()) * (sizeof(glm::vec4) * 2 + sizeof(glm::vec3) + sizeof(glm::vec2)), pw + ": flat normals for " + str(mesh.vertexCount()) + " corners");
+                flatNormals(mesh);
+            }
             st.cull = mat.doubleSided ? CullMode::None : CullMode::Back;
             if (mat.blend) { st.blend = true; st.depthMask = false; }
             if (mat.mask) { st.alphaTest = true; st.alphaFunc = CompareFunc::GreaterEqual; st.alphaRef = mat.cutoff; }
@@ -871,7 +1207,10 @@ struct Converter {
             if (ch.target_path == "translation") out.path = anim::Path::Translation;
             else if (ch.target_path == "rotation") out.path = anim::Path::Rotation;
             else if (ch.target_path == "scale") out.path = anim::Path::Scale;
-            else if (ch.target_path == "weights") continue;  // morph targets are not supported
+            else if (ch.target_path == "weights") {  // morph targets are not supported
+                warn("animweights" + str(ai) + "/" + str(k), cw + ": the morph target weights it animates are not applied");
+                continue;
+            }
             else fail(cw + ".target.path", "'" + ch.target_path + "' is not translation, rotation, scale or weights");
             if (isMatrixNode[std::size_t(ch.target_node)]) fail(cw + ".target.node", "nodes[" + std::to_string(ch.target_node) + "] has a matrix; glTF only animates TRS nodes");
             const tinygltf::AnimationSampler& s = a.samplers[std::size_t(ch.sampler)];
@@ -925,8 +1264,9 @@ bool sceneBounds(const Scene& s, glm::dvec3& lo, glm::dvec3& hi) {
     return any;
 }
 
-Status convert(const std::string& path, const tinygltf::Model& model, const json& doc, const GltfImportOptions& opt, Scene& out) {
-    Converter cv(model, doc, opt);
+Status convert(const std::string& path, const tinygltf::Model& model, const json& doc, const GltfImportOptions& opt, Budget& budget, Scene& out,
+               std::vector<std::string>& warnings) {
+    Converter cv(model, doc, opt, budget);
     Scene s;
     s.name = fs::path(path).stem().string();
     s.description = "glTF file " + s.name + ": " + str(model.nodes.size()) + " nodes, " + str(model.meshes.size()) + " meshes, " +
@@ -1005,7 +1345,8 @@ Status convert(const std::string& path, const tinygltf::Model& model, const json
             if (clips[0].duration() > 0.0) s.duration = clips[0].duration();
         }
     }
-    if (cv.extrasScene) { out = std::move(s); return {}; }
+    cv.warnUnapplied();
+    if (cv.extrasScene) { out = std::move(s); warnings = cv.warnings; return {}; }
 
     s.lightModel.twoSide = cv.anyDoubleSided;
     glm::dvec3 lo, hi;
@@ -1021,6 +1362,8 @@ Status convert(const std::string& path, const tinygltf::Model& model, const json
     };
     if (!cv.cameraNodes.empty()) {
         const int cn = cv.cameraNodes.front();
+        for (std::size_t k = 1; k < cv.cameraNodes.size(); k++)
+            cv.warn("cam" + str(k), "nodes[" + std::to_string(cv.cameraNodes[k]) + "].camera is not used: the first camera of the scene (nodes[" + std::to_string(cn) + "]) is");
         const tinygltf::Camera& cam = model.cameras[std::size_t(model.nodes[std::size_t(cn)].camera)];
         const std::string cw = "cameras[" + std::to_string(model.nodes[std::size_t(cn)].camera) + "]";
         const glm::dmat4 w = worldOf(cn);
@@ -1043,6 +1386,7 @@ Status convert(const std::string& path, const tinygltf::Model& model, const json
             s.camera.zFar = p.zfar > 0 ? p.zfar : std::max((dist + radius) * 2.0, p.znear * 1000.0);
         } else if (cam.type == "orthographic") {
             // Approximated: a perspective camera at the node whose view at the bounds' centre spans ymag.
+            cv.warn("ortho", cw + ": orthographic camera approximated by a perspective camera that spans ymag at the model's centre");
             const auto& o = cam.orthographic;
             if (!(o.ymag != 0 && std::isfinite(o.ymag))) fail(cw + ".orthographic.ymag", "must be non-zero");
             const double d = std::max(glm::dot(centre - eye, fwd), radius);
@@ -1075,7 +1419,10 @@ Status convert(const std::string& path, const tinygltf::Model& model, const json
         if (!ref.is_object() || !ref.contains("light") || !ref["light"].is_number_integer()) fail(nw, "needs an integer 'light'");
         const int li = ref["light"].get<int>();
         if (!lightDefs || li < 0 || std::size_t(li) >= lightDefs->size()) fail(nw + ".light", "light " + std::to_string(li) + " does not exist");
-        if (s.lights.size() == 8) continue;  // GL has 8 lights; the rest are ignored
+        if (s.lights.size() == 8) {  // GL has 8 lights
+            cv.warn("light" + std::to_string(ln), nw + ": GL has 8 lights; this light (nodes[" + std::to_string(ln) + "]) is not applied");
+            continue;
+        }
         const json& L = (*lightDefs)[std::size_t(li)];
         const std::string lw = "extensions.KHR_lights_punctual.lights[" + std::to_string(li) + "]";
         try {
@@ -1118,6 +1465,7 @@ Status convert(const std::string& path, const tinygltf::Model& model, const json
         key.modelview = {Op::identity()};  // eye space: a key light that moves with the camera
         s.lights.push_back(key);
     }
+    warnings = cv.warnings;
     out = std::move(s);
     return {};
 }
@@ -1127,29 +1475,61 @@ Status convert(const std::string& path, const tinygltf::Model& model, const json
 Status importGltf(const std::string& path, Scene& out, const GltfImportOptions& opt) {
     try {
         std::vector<unsigned char> bytes;
-        std::string why;
-        if (!readFile(path, bytes, why)) return Status::error(path + ": " + why);
+        LOCKSTEP_TRY(readInputFile(path, opt.limits.fileBytes, bytes));
         Sandbox sb;
+        sb.maxBytes = opt.limits.fileBytes;
         std::error_code ec;
         sb.base = fs::weakly_canonical(fs::absolute(fs::path(path)).parent_path(), ec);
         if (ec) return Status::error(path + ": cannot resolve its folder (" + ec.message() + ")");
+        std::string ext = fs::path(path).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
         const bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+        auto firstBytes = [&] {
+            std::string h;
+            char b[8];
+            for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 4); i++) { std::snprintf(b, sizeof b, "%s%02X", i ? " " : "", bytes[i]); h += b; }
+            const bool png = bytes.size() >= 4 && std::memcmp(bytes.data(), "\x89PNG", 4) == 0;
+            const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
+            return (h.empty() ? std::string("the file is empty") : "the file starts with " + h) + (png ? ": a PNG image" : jpeg ? ": a JPEG image" : bytes.size() && bytes[0] == '{' ? ": JSON, a .gltf file" : "");
+        };
+        if (ext == ".glb" && !glb) return Status::error(path + ": GLB header: magic is not 'glTF' (" + firstBytes() + ")");
+        std::size_t jsonBegin = 0, jsonEnd = bytes.size();
+        if (glb) {
+            const auto [b, e] = glbJson(bytes);
+            jsonBegin = b;
+            jsonEnd = e;
+        } else {
+            std::size_t i = 0;
+            if (bytes.size() >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF) i = 3;  // UTF-8 byte order mark
+            while (i < bytes.size() && std::isspace(bytes[i])) i++;
+            if (i == bytes.size() || bytes[i] != '{')
+                return Status::error(path + ": JSON: not valid JSON: a glTF file is a JSON object starting with '{' (" + firstBytes() + ")");
+        }
+        const char* jtext = reinterpret_cast<const char*>(bytes.data()) + jsonBegin;
+        const std::string jwhere = glb ? "GLB JSON chunk" : "JSON";
+        if (std::size_t at = 0; !jsonDepthWithin(jtext, jsonEnd - jsonBegin, opt.limits.jsonDepth, at))
+            return Status::error(path + ": " + jwhere + ": nesting deeper than the json-depth limit of " + str(opt.limits.jsonDepth) + " at byte " + str(at + jsonBegin) +
+                                 " (raise it with --limit json-depth=N)");
         json doc;
         try {
-            std::string text;
-            if (glb) text = glbJson(bytes);
-            else text.assign(bytes.begin(), bytes.end());
-            doc = json::parse(text);
+            doc = json::parse(jtext, jtext + (jsonEnd - jsonBegin));
         } catch (const json::exception& e) {  // parse errors and number overflow (1e999)
-            return Status::error(path + ": " + (glb ? "GLB JSON chunk" : "JSON") + ": not valid JSON (" + e.what() + ")");
+            return Status::error(path + ": " + jwhere + ": not valid JSON (" + e.what() + ")");
         }
-        if (!doc.is_object()) return Status::error(path + ": JSON: the top level is not an object");
+        if (!doc.is_object()) return Status::error(path + ": " + jwhere + ": the top level is not an object");
+        RawCheck{doc, opt.limits}.run();
         checkUris(doc, sb);
+        if (const json* req = RawCheck::member(doc, "extensionsRequired"))
+            for (std::size_t i = 0; i < req->size(); i++)
+                if (!supportedExtensions().count((*req)[i].get<std::string>()))
+                    fail("extensionsRequired[" + str(i) + "]", "'" + (*req)[i].get<std::string>() + "' is required by the file but not supported by Lockstep");
 
+        Budget budget(opt.limits.memoryBytes);
+        ImageContext ictx{&opt.limits, &budget};
         tinygltf::TinyGLTF loader;
         tinygltf::FsCallbacks cb{sbFileExists, sbExpand, sbRead, sbWrite, &sb};
         loader.SetFsCallbacks(cb);
-        loader.SetImageLoader(decodeImage, nullptr);
+        loader.SetImageLoader(decodeImage, &ictx);
         tinygltf::Model model;
         std::string err, warn;
         const std::string baseDir = sb.base.string();
@@ -1160,9 +1540,13 @@ Status importGltf(const std::string& path, Scene& out, const GltfImportOptions& 
             for (char& c : err) if (c == '\n') c = ';';
             return Status::error(path + ": glTF parser (tinygltf): " + (err.empty() ? std::string("failed without a message") : err));
         }
+        bytes = {};  // the file's bytes are no longer needed
         Scene s;
-        Status st = convert(path, model, doc, opt, s);
+        std::vector<std::string> warnings;
+        Status st = convert(path, model, doc, opt, budget, s, warnings);
         if (!st.ok()) return st;
+        if (opt.warnings)
+            for (const std::string& w : warnings) opt.warnings->push_back(path + ": " + w);
         out = std::move(s);
         return {};
     } catch (const Fail& e) {

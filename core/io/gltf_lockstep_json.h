@@ -5,11 +5,14 @@
 // them and reports the place. Doubles are written with 17 significant digits and floats widened
 // to double, so every value reads back bit-exactly.
 #pragma once
+#include <cfloat>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/op_check.h"
 #include "core/scene.h"
 
 namespace lockstep::core::io::lsjson {
@@ -22,15 +25,30 @@ inline json dvec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
 inline double num(const json& j) {
     if (!j.is_number()) throw std::runtime_error("expected a number, got " + std::string(j.type_name()));
-    return j.get<double>();
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) throw std::runtime_error("expected a finite number");
+    return v;
+}
+// A number stored as a float: it must fit (1e300 would become infinity).
+inline float fnum(const json& j) {
+    const double v = num(j);
+    if (std::fabs(v) > double(FLT_MAX)) throw std::runtime_error("number " + j.dump() + " does not fit a float");
+    return float(v);
+}
+// A float in [lo, hi]; `what` names it in the message.
+inline float fnumIn(const json& j, const char* what, double lo, double hi) {
+    const float v = fnum(j);
+    if (!(v >= lo && v <= hi))
+        throw std::runtime_error(std::string(what) + ": " + j.dump() + " is not in [" + json(lo).dump() + ", " + json(hi).dump() + "]");
+    return v;
 }
 inline glm::vec4 vec4Of(const json& j) {
     if (!j.is_array() || j.size() != 4) throw std::runtime_error("expected an array of 4 numbers");
-    return {float(num(j[0])), float(num(j[1])), float(num(j[2])), float(num(j[3]))};
+    return {fnum(j[0]), fnum(j[1]), fnum(j[2]), fnum(j[3])};
 }
 inline glm::vec3 vec3Of(const json& j) {
     if (!j.is_array() || j.size() != 3) throw std::runtime_error("expected an array of 3 numbers");
-    return {float(num(j[0])), float(num(j[1])), float(num(j[2]))};
+    return {fnum(j[0]), fnum(j[1]), fnum(j[2])};
 }
 inline glm::dvec3 dvec3Of(const json& j) {
     if (!j.is_array() || j.size() != 3) throw std::runtime_error("expected an array of 3 numbers");
@@ -64,6 +82,7 @@ inline Ops opsOf(const json& j) {
         const int n = opArgCount(op.kind);
         if (int(o.size()) != n + 1) throw std::runtime_error(std::string("ops: ") + opName(op.kind) + " needs " + std::to_string(n) + " arguments");
         for (int i = 0; i < n; i++) op.v[std::size_t(i)] = num(o[std::size_t(i) + 1]);
+        if (const std::string why = opProblem(op); !why.empty()) throw std::runtime_error(std::string("ops: ") + opName(op.kind) + ": " + why);
         out.push_back(op);
     }
     return out;
@@ -79,7 +98,7 @@ inline Material materialOf(const json& j) {
     m.diffuse = vec4Of(j.at("diffuse"));
     m.specular = vec4Of(j.at("specular"));
     m.emission = vec4Of(j.at("emission"));
-    m.shininess = float(num(j.at("shininess")));
+    m.shininess = fnumIn(j.at("shininess"), "shininess", 0, 128);
     return m;
 }
 
@@ -112,9 +131,9 @@ inline RenderState stateOf(const json& j) {
     s.blendDst = enumOf<BlendFactor>(j.at("blendDst"), 10);
     s.alphaTest = boolOf(j.at("alphaTest"));
     s.alphaFunc = enumOf<CompareFunc>(j.at("alphaFunc"), 8);
-    s.alphaRef = float(num(j.at("alphaRef")));
-    s.pointSize = float(num(j.at("pointSize")));
-    s.lineWidth = float(num(j.at("lineWidth")));
+    s.alphaRef = fnumIn(j.at("alphaRef"), "alphaRef", 0, 1);
+    s.pointSize = fnumIn(j.at("pointSize"), "pointSize", 1, 64);
+    s.lineWidth = fnumIn(j.at("lineWidth"), "lineWidth", 1, 64);
     s.polygonFront = enumOf<PolygonMode>(j.at("polygonFront"), 3);
     s.polygonBack = enumOf<PolygonMode>(j.at("polygonBack"), 3);
     s.color = vec4Of(j.at("color"));
@@ -136,11 +155,13 @@ inline Light lightOf(const json& j) {
     l.specular = vec4Of(j.at("specular"));
     l.position = vec4Of(j.at("position"));
     l.spotDirection = vec3Of(j.at("spotDirection"));
-    l.spotExponent = float(num(j.at("spotExponent")));
-    l.spotCutoff = float(num(j.at("spotCutoff")));
-    l.constantAttenuation = float(num(j.at("constantAttenuation")));
-    l.linearAttenuation = float(num(j.at("linearAttenuation")));
-    l.quadraticAttenuation = float(num(j.at("quadraticAttenuation")));
+    l.spotExponent = fnumIn(j.at("spotExponent"), "spotExponent", 0, 128);
+    l.spotCutoff = fnum(j.at("spotCutoff"));
+    if (!(l.spotCutoff == 180.0f || (l.spotCutoff >= 0.0f && l.spotCutoff <= 90.0f)))
+        throw std::runtime_error("spotCutoff: " + j.at("spotCutoff").dump() + " is not in [0, 90] or 180 (GL_INVALID_VALUE)");
+    l.constantAttenuation = fnumIn(j.at("constantAttenuation"), "constantAttenuation", 0, FLT_MAX);
+    l.linearAttenuation = fnumIn(j.at("linearAttenuation"), "linearAttenuation", 0, FLT_MAX);
+    l.quadraticAttenuation = fnumIn(j.at("quadraticAttenuation"), "quadraticAttenuation", 0, FLT_MAX);
     l.modelview = opsOf(j.at("modelview"));
     return l;
 }
@@ -156,6 +177,9 @@ inline Camera cameraOf(const json& j) {
     c.eye = dvec3Of(j.at("eye"));
     c.center = dvec3Of(j.at("center"));
     c.up = dvec3Of(j.at("up"));
+    if (!(c.fovy > 0 && c.fovy < 180)) throw std::runtime_error("camera.fovy: " + j.at("fovy").dump() + " is not in (0, 180) degrees");
+    if (!(c.zNear > 0 && c.zFar > c.zNear)) throw std::runtime_error("camera: zNear must be positive and zFar greater than zNear");
+    if (c.eye == c.center) throw std::runtime_error("camera: eye = center");
     return c;
 }
 
@@ -174,6 +198,8 @@ inline Control controlOf(const json& j) {
     c.rate = num(j.at("rate"));
     c.keyDown = j.at("keyDown").get<std::string>();
     c.keyUp = j.at("keyUp").get<std::string>();
+    if (!(c.min <= c.max) || !(c.initial >= c.min && c.initial <= c.max))
+        throw std::runtime_error("control '" + c.name + "': needs min <= initial <= max");
     return c;
 }
 

@@ -138,6 +138,7 @@ struct CameraChunk {
 };
 struct KfNode {                  // a keyframer camera or target node (3DS world coordinates, z up)
     std::string name;
+    int id = -1;                 // 0xB030, if the file gives one
     int parent = -1;
     std::vector<Key3> position;
     std::vector<Key1> roll, fov;
@@ -146,7 +147,42 @@ struct Scan {
     std::vector<CameraChunk> cameras;       // file order
     std::vector<KfNode> cameraNodes, targetNodes;
     std::string firstProblem;               // "" if none
+    std::vector<std::string> warnings;      // chunks and key parameters that are not applied
 };
+
+// Chunks whose content the import does not apply (docs/3ds-mapping.md): one warning per id.
+const char* unappliedChunk(unsigned id) {
+    switch (id) {
+        case 0x4600: return "light";
+        case 0x4610: return "spotlight";
+        case 0x2100: return "ambient light";
+        case 0x1200: return "background colour";
+        case 0x1100: return "background bitmap";
+        case 0x1300: return "background gradient";
+        case 0x2200: return "fog";
+        case 0x2300: return "distance cue";
+        case 0x2302: return "layered fog";
+        case 0x4010: return "object hidden flag";
+        case 0x4012: return "object shadow flag";
+        case 0xB005: return "keyframer light node";
+        case 0xB006: return "keyframer light target node";
+        case 0xB007: return "keyframer spotlight node";
+        case 0xB025: return "keyframer colour track";
+        case 0xB026: return "keyframer morph track";
+        case 0xB027: return "keyframer hotspot track";
+        case 0xB028: return "keyframer falloff track";
+        case 0xB029: return "keyframer hide track";
+        case 0xA204: return "specular map";
+        case 0xA210: return "opacity map";
+        case 0xA220: return "reflection map";
+        case 0xA230: return "bump map";
+        case 0xA33A: return "second texture map";
+        case 0xA33C: return "shininess map";
+        case 0xA33D: return "self-illumination map";
+        case 0xA084: return "self-illumination";   // warned about only when not 0 %
+    }
+    return nullptr;
+}
 
 class ChunkScanner {
 public:
@@ -157,7 +193,13 @@ public:
         if (d_.size() < 6) return Status::error(file + ": " + std::to_string(d_.size()) + " bytes, too short for a 3DS file (a chunk header is 6 bytes)");
         if (u16(0) != 0x4D4D)
             return Status::error(file + ": not a 3DS file (offset 0: chunk id " + hex4(u16(0)) + ", expected the main chunk 0x4D4D)");
+        if (u32(2) > d_.size())
+            return Status::error(file + ": truncated: the main chunk (0x4D4D) claims " + std::to_string(u32(2)) + " bytes, the file has " + std::to_string(d_.size()));
         walk(0, d_.size(), 0, 0);
+        if (error_.ok()) checkKeyframerHierarchy();
+        for (const auto& [id, first] : unapplied_)
+            out_.warnings.push_back(std::string("chunk ") + hex4(id) + " (" + unappliedChunk(id) + ") is not applied (" + std::to_string(first.second) +
+                                    (first.second == 1 ? " chunk, at offset " : " chunks, the first at offset ") + std::to_string(first.first) + ")");
         return error_;
     }
 
@@ -166,6 +208,38 @@ private:
     std::uint32_t u32(std::size_t o) const { return std::uint32_t(d_[o]) | (std::uint32_t(d_[o + 1]) << 8) | (std::uint32_t(d_[o + 2]) << 16) | (std::uint32_t(d_[o + 3]) << 24); }
     float f32(std::size_t o) const { std::uint32_t u = u32(o); float f; std::memcpy(&f, &u, 4); return f; }
     void problem(const std::string& s) { if (out_.firstProblem.empty()) out_.firstProblem = s; }
+    void refuse(const std::string& s) { if (error_.ok()) error_ = Status::error(file_ + ": " + s); }
+    // A leaf chunk whose content has a fixed size: its length field must say exactly that.
+    bool leaf(unsigned id, const char* what, std::size_t b, std::size_t e, std::uint64_t need, std::size_t at, bool atLeast = false) {
+        if (atLeast ? e - b >= need : e - b == need) return true;
+        refuse("chunk " + hex4(id) + " (" + what + ") at offset " + std::to_string(at) + " has " + std::to_string(e - b) + " bytes of content, but its " + what +
+               " needs " + (atLeast ? "at least " : "") + std::to_string(need) + " (wrong chunk length)");
+        return false;
+    }
+
+    // Keyframer nodes: ids (0xB030, else file order) and parents must form a forest.
+    struct Kf { int id; int parent; std::string name; std::size_t at; unsigned chunk; };
+    void checkKeyframerHierarchy() {
+        std::map<int, std::size_t> byId;
+        for (std::size_t i = 0; i < kf_.size(); i++) byId.emplace(kf_[i].id, i);
+        for (std::size_t i = 0; i < kf_.size() && error_.ok(); i++) {
+            std::vector<std::size_t> path{i};
+            std::set<std::size_t> seen{i};
+            for (std::size_t cur = i; kf_[cur].parent >= 0;) {
+                auto it = byId.find(kf_[cur].parent);
+                if (it == byId.end()) break;  // a parent that is not there: assimp attaches the node to the root
+                cur = it->second;
+                path.push_back(cur);
+                if (!seen.insert(cur).second) {
+                    std::string cyc;
+                    for (std::size_t k : path) cyc += (cyc.empty() ? "" : " -> ") + std::string("'") + kf_[k].name + "' (id " + std::to_string(kf_[k].id) + ")";
+                    refuse("keyframer node '" + kf_[i].name + "' (chunk " + hex4(kf_[i].chunk) + " at offset " + std::to_string(kf_[i].at) +
+                           "): its parents form a cycle: " + cyc);
+                    return;
+                }
+            }
+        }
+    }
 
     // The chunks in [begin, end) at nesting `depth`, children of chunk id `parent`.
     void walk(std::size_t begin, std::size_t end, int depth, unsigned parent) {
@@ -193,7 +267,71 @@ private:
     }
 
     void chunk(unsigned id, std::size_t b, std::size_t e, int depth, unsigned parent, std::size_t at) {
+        if (unappliedChunk(id) && id != 0xA084) {
+            auto [it, inserted] = unapplied_.emplace(id, std::pair<std::size_t, std::size_t>{at, 0});
+            it->second.second++;
+        }
         switch (id) {
+            case 0x4100: {                             // triangle mesh: vertices, faces, ... (indices checked at its end)
+                vertices_ = -1;
+                faces_.clear();
+                walk(b, e, depth + 1, id);
+                if (error_.ok() && !faces_.empty()) {
+                    if (vertices_ < 0) { refuse("mesh '" + objectName_ + "' (chunk 0x4100 at offset " + std::to_string(at) + ") has faces but no vertex list"); break; }
+                    for (const auto& [face, index, where] : faces_)
+                        if (index >= unsigned(vertices_)) {
+                            refuse("mesh '" + objectName_ + "', face " + std::to_string(face) + " (face list at offset " + std::to_string(where) + "): vertex index " +
+                                   std::to_string(index) + " is past the vertex list (" + std::to_string(vertices_) + " vertices)");
+                            break;
+                        }
+                }
+                break;
+            }
+            case 0xA084:                               // self-illumination percentage: not applied unless 0
+                percent_ = 0;
+                walk(b, e, depth + 1, id);
+                if (percent_ != 0) unapplied_.emplace(id, std::pair<std::size_t, std::size_t>{at, 0}).first->second.second++;
+                break;
+            case 0xAFFF:                               // material: colours, percentages and maps are sub-chunks
+            case 0xA010: case 0xA020: case 0xA030: case 0xA040: case 0xA041: case 0xA050: case 0xA052: case 0xA053:
+            case 0xA200: case 0xA204: case 0xA210: case 0xA220: case 0xA230: case 0xA33A: case 0xA33C: case 0xA33D:
+            case 0x2100:                               // ambient light: a colour sub-chunk
+                walk(b, e, depth + 1, id);
+                break;
+            case 0x4600:                               // light: position, then sub-chunks (colour, spot)
+                if (leaf(id, "light", b, e, 12, at, true)) walk(b + 12, e, depth + 1, id);
+                break;
+            case 0x4110: {                             // vertex list: count, then x y z floats
+                if (!leaf(id, "vertex list", b, e, 2, at, true)) break;
+                const unsigned n = u16(b);
+                if (!leaf(id, "vertex list", b, e, 2 + 12ull * n, at)) break;
+                vertices_ = int(n);
+                break;
+            }
+            case 0x4120: {                             // face list: count, then a b c flags (u16), then sub-chunks
+                if (!leaf(id, "face list", b, e, 2, at, true)) break;
+                const unsigned n = u16(b);
+                if (!leaf(id, "face list", b, e, 2 + 8ull * n, at, true)) break;
+                for (unsigned f = 0; f < n && faces_.size() < 2000000; f++)
+                    for (int k = 0; k < 3; k++) faces_.push_back({f, u16(b + 2 + 8ull * f + 2ull * unsigned(k)), at});
+                facesInMesh_ = n;
+                walk(b + 2 + 8ull * n, e, depth + 1, id);
+                break;
+            }
+            case 0x4140: {                             // texture coordinates: count, then u v floats
+                if (!leaf(id, "texture coordinate list", b, e, 2, at, true)) break;
+                leaf(id, "texture coordinate list", b, e, 2 + 8ull * u16(b), at);
+                break;
+            }
+            case 0x4150: leaf(id, "smoothing group list", b, e, 4ull * facesInMesh_, at); break;
+            case 0x4160: leaf(id, "local axes matrix", b, e, 48, at); break;
+            case 0x0010: case 0x0013: leaf(id, "float colour", b, e, 12, at); break;
+            case 0x0011: case 0x0012: leaf(id, "24-bit colour", b, e, 3, at); break;
+            case 0x0030: if (leaf(id, "integer percentage", b, e, 2, at)) percent_ = u16(b); break;
+            case 0x0031: if (leaf(id, "float percentage", b, e, 4, at)) percent_ = f32(b); break;
+            case 0xB030: leaf(id, "keyframer node id", b, e, 2, at); if (e - b == 2) node_.id = int(u16(b)); break;
+            case 0xB013: leaf(id, "keyframer pivot", b, e, 12, at); break;
+            case 0xB008: leaf(id, "keyframer frame range", b, e, 8, at); break;
             case 0x4D4D: case 0x3D3D: case 0xB000:   // main, editor, keyframer
                 walk(b, e, depth + 1, id);
                 break;
@@ -204,6 +342,7 @@ private:
                 break;
             }
             case 0x4700:                               // camera: position, target, roll, lens
+                if (!leaf(id, "camera", b, e, 32, at, true)) break;
                 if (parent == 0x4000 && e - b >= 32) {
                     CameraChunk c;
                     c.name = objectName_;
@@ -216,9 +355,12 @@ private:
                 break;
             case 0xB002: case 0xB003: case 0xB004: case 0xB005: case 0xB006: case 0xB007: case 0xB001: {
                 node_ = KfNode{};
+                node_.id = -1;
                 walk(b, e, depth + 1, id);
                 if (id == 0xB003) out_.cameraNodes.push_back(node_);
                 if (id == 0xB004) out_.targetNodes.push_back(node_);
+                if (kf_.size() >= maxNodes_) { refuse("more than " + std::to_string(maxNodes_) + " keyframer nodes: the nodes limit (raise it with --limit nodes=N)"); break; }
+                kf_.push_back({node_.id >= 0 ? node_.id : int(kf_.size()), node_.parent, node_.name, at, id});
                 break;
             }
             case 0xB010: {                             // node header: name, flags1, flags2, parent
@@ -248,8 +390,8 @@ private:
                                    " keys, which cannot fit in its " + std::to_string(e - b - 14) + " bytes of keys");
             return;
         }
-        if (parent != 0xB003 && parent != 0xB004) return;  // only camera and target tracks are read here
-        if (id != 0xB020 && id != 0xB023 && id != 0xB024) return;
+        if (id > 0xB024) return;  // colour, morph, hotspot, falloff, hide: not applied (warned about)
+        const bool read = (parent == 0xB003 || parent == 0xB004) && (id == 0xB020 || id == 0xB023 || id == 0xB024);  // camera and target tracks
         std::size_t o = b + 14;
         for (std::uint32_t k = 0; k < keys; k++) {
             if (o + 6 > e) { problem("track chunk " + hex4(id) + " at offset " + std::to_string(at) + " ends inside key " + std::to_string(k)); return; }
@@ -257,7 +399,10 @@ private:
             const unsigned flags = u16(o + 4);
             o += 6;
             for (int bit = 0; bit < 5; bit++) if (flags & (1u << bit)) o += 4;
+            if ((flags & 0x1F) && splineWarned_.insert(node_.name + "/" + std::to_string(id)).second)
+                out_.warnings.push_back("keyframer track " + hex4(id) + " of node '" + node_.name + "' (offset " + std::to_string(at) + "): spline parameters (tension, continuity, bias, ease) are not applied: keys are interpolated linearly");
             if (o + 4ull * floats > e) { problem("track chunk " + hex4(id) + " at offset " + std::to_string(at) + " ends inside key " + std::to_string(k)); return; }
+            if (!read) { o += 4ull * floats; continue; }
             if (id == 0xB020) node_.position.push_back({frame, {f32(o), f32(o + 4), f32(o + 8)}});
             else if (id == 0xB023) node_.fov.push_back({frame, f32(o)});
             else node_.roll.push_back({frame, f32(o)});
@@ -270,6 +415,16 @@ private:
     std::string file_, objectName_;
     KfNode node_;
     Status error_;
+    int vertices_ = -1;                   // vertex count of the current mesh (-1: no vertex list yet)
+    float percent_ = 0;                   // the last percentage chunk's value
+    unsigned facesInMesh_ = 0;
+    struct FaceIndex { unsigned face, index; std::size_t at; };
+    std::vector<FaceIndex> faces_;
+    std::vector<Kf> kf_;
+    std::map<unsigned, std::pair<std::size_t, std::size_t>> unapplied_;  // id -> first offset, count
+    std::set<std::string> splineWarned_;
+public:
+    std::uint64_t maxNodes_ = 100000;
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -613,16 +768,18 @@ Camera fileCamera(glm::dvec3 eye, glm::dvec3 center, const CameraTracks& tracks,
     return c;
 }
 
-Status importImpl(const std::string& path, Scene& out) {
+Status importImpl(const std::string& path, Scene& out, const LoadOptions& options) {
     std::error_code ec;
     const fs::path file(path);
+    std::vector<std::uint8_t> bytes;
+    LOCKSTEP_TRY(readInputFile(path, options.limits.fileBytes, bytes));
     const fs::path folder = fs::canonical(fs::absolute(file, ec).parent_path(), ec);
     if (ec) return Status::error(path + ": cannot resolve the model's folder (" + ec.message() + ")");
-    std::vector<std::uint8_t> bytes;
-    LOCKSTEP_TRY(readLimited(file, path, bytes));
 
     Scan scan;
-    LOCKSTEP_TRY(ChunkScanner(bytes, scan).run(path));
+    ChunkScanner scanner(bytes, scan);
+    scanner.maxNodes_ = options.limits.nodes;
+    LOCKSTEP_TRY(scanner.run(path));
 
     Assimp::Importer importer;
     importer.SetIOHandler(new FolderIOSystem(folder, bytes));  // the importer owns and deletes it
@@ -830,15 +987,21 @@ Status importImpl(const std::string& path, Scene& out) {
                     " materials (" + std::to_string(textured) + " textured)" + (clip.channels.empty() ? ", static" : ", animated " + std::to_string(s.duration) + " s") +
                     (haveCamera ? ", file camera" : ", default camera");
     for (const std::string& n : notes) s.description += "; " + n;
+    if (options.warnings) {
+        for (const std::string& w : scan.warnings) options.warnings->push_back(path + ": " + w);
+        for (const std::string& n : notes) options.warnings->push_back(path + ": " + n);
+    }
     out = std::move(s);
     return {};
 }
 
 }  // namespace
 
-Status import3ds(const std::string& path, Scene& out) {
+Status import3ds(const std::string& path, Scene& out) { return import3ds(path, out, LoadOptions{}); }
+
+Status import3ds(const std::string& path, Scene& out, const LoadOptions& options) {
     try {
-        return importImpl(path, out);
+        return importImpl(path, out, options);
     } catch (const std::bad_alloc&) {
         return Status::error(path + ": out of memory while reading it (the file's counts are probably corrupt)");
     } catch (const std::exception& e) {
