@@ -1,6 +1,8 @@
 // app/cmd_export.cpp — `lockstep export MODEL out.gltf|out.glb`.
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/io/gltf.h"
@@ -18,11 +20,15 @@ void addExport(CLI::App& app, int& result) {
     cmd->add_option("--sample-rate", *rate, "animation samples per second")->capture_default_str();
     cmd->callback([model, out, rate, &result] {
         core::Scene scene;
-        if (core::Status s = core::io::loadModel(*model, scene); !s) {
+        std::vector<std::string> warnings;
+        core::io::LoadOptions load;
+        load.warnings = &warnings;
+        if (core::Status s = core::io::loadModel(*model, scene, load); !s) {
             std::fprintf(stderr, "lockstep export: %s\n", s.message().c_str());
             result = kBadInput;
             return;
         }
+        for (const std::string& w : warnings) std::fprintf(stderr, "lockstep export: warning: %s\n", w.c_str());
         core::io::ExportOptions opt;
         opt.sampleRate = *rate;
         if (!(*rate > 0 && *rate <= 1000)) {
@@ -30,9 +36,10 @@ void addExport(CLI::App& app, int& result) {
             result = kBadInput;
             return;
         }
-        if (core::Status s = core::io::exportGltf(scene, *out, opt); !s) {
+        bool writeError = false;
+        if (core::Status s = core::io::exportGltf(scene, *out, opt, writeError); !s) {
             std::fprintf(stderr, "lockstep export: %s\n", s.message().c_str());
-            result = kBadInput;
+            result = writeError ? kOutput : kBadInput;
             return;
         }
         std::printf("wrote %s (%s)\n", out->c_str(), scene.name.c_str());

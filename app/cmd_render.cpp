@@ -1,4 +1,5 @@
 // app/cmd_render.cpp — `lockstep render`: one frame of a scene on GL, Vulkan or both, compared.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -27,7 +28,44 @@ struct RenderArgs {
     std::vector<std::string> controls;  // name=value
     bool validation = false;
     bool trace = false;
+    std::string maxMemory;               // --max-memory SIZE
+    std::vector<std::string> limits;     // --limit NAME=VALUE
 };
+
+// The files `render` writes into --out. Only these (and their temporary names, NAME.tmp.PID, left
+// by a run that was killed) are removed from the folder before a run, so no file of an earlier
+// run stays beside the new ones and nothing else in the folder is touched.
+const char* const kOwnedOutputs[] = {"gl.png", "vk.png", "diff.png", "mask.png", "side-by-side.png", "gl-depth.png", "vk-depth.png",
+                                     "gl-calls.txt", "vk-calls.txt"};
+
+bool ownedName(const std::string& f) {
+    for (const char* o : kOwnedOutputs) {
+        const std::string n = o;
+        if (f == n) return true;
+        if (f.size() > n.size() + 5 && f.compare(0, n.size() + 5, n + ".tmp.") == 0 &&
+            f.find_first_not_of("0123456789", n.size() + 5) == std::string::npos)
+            return true;
+    }
+    return false;
+}
+
+// Removes the owned files of an earlier run from `dir`; returns how many, or -1 with `err` set.
+int removeStaleOutputs(const std::string& dir, std::string& err) {
+    int removed = 0;
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        std::error_code fe;
+        if (!ownedName(name) || it->is_directory(fe)) continue;
+        if (!std::filesystem::remove(it->path(), fe) || fe) {
+            err = it->path().string() + ": cannot remove the file of an earlier run (" + fe.message() + ")";
+            return -1;
+        }
+        removed++;
+    }
+    if (ec) { err = dir + ": cannot list (" + ec.message() + ")"; return -1; }
+    return removed;
+}
 
 // One API call per line, numbered like a listing.
 std::string listing(const core::Trace& t) {
@@ -61,8 +99,19 @@ int run(const RenderArgs& a) {
     if (!backend_gl::parseGlDriver(a.glDriver, driver))
         return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
 
+    if (!std::isfinite(a.time)) return fail(kBadInput, "--time " + std::to_string(a.time) + ": expected a finite number of seconds");
+    core::io::LoadOptions load;
+    if (!a.maxMemory.empty()) {
+        if (core::Status s = core::io::setLimit(load.limits, "memory=" + a.maxMemory); !s)
+            return fail(kBadInput, "--max-memory '" + a.maxMemory + "': expected a size such as 8G, 512M or 1000000 bytes");
+    }
+    for (const std::string& l : a.limits)
+        if (core::Status s = core::io::setLimit(load.limits, l); !s) return fail(kBadInput, s.message());
+    std::vector<std::string> warnings;
+    load.warnings = &warnings;
     core::Scene scene;
-    if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
+    if (core::Status s = core::io::loadModel(a.model, scene, load); !s) return fail(kBadInput, s.message());
+    for (const std::string& w : warnings) std::fprintf(stderr, "lockstep render: warning: %s\n", w.c_str());
     core::ControlValues values;
     for (const std::string& kv : a.controls) {
         const auto eq = kv.find('=');
@@ -84,14 +133,32 @@ int run(const RenderArgs& a) {
             return fail(kBadInput, "--control '" + kv + "': value is not a number");
         }
     }
+    std::vector<std::string> clamped;
+    if (core::Status s = core::checkControls(scene, values, clamped); !s) return fail(kBadInput, "--control " + s.message());
+    for (const std::string& c : clamped) std::fprintf(stderr, "lockstep render: warning: --control %s\n", c.c_str());
     const core::Frame frame = core::evaluate(scene, a.time, values, w, h);
 
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
-    if (ec) return fail(kBadInput, "--out '" + a.out + "': cannot create folder (" + ec.message() + ")");
+    if (ec) return fail(kOutput, "--out '" + a.out + "': cannot create folder (" + ec.message() + ")");
     const std::string dir = a.out + "/";
+    std::string err;
+    const int stale = removeStaleOutputs(a.out, err);
+    if (stale < 0) return fail(kOutput, err);
 
     std::printf("scene  %s, t = %.3f s, %dx%d, %zu draws\n", scene.name.c_str(), a.time, w, h, frame.draws.size());
+    if (!scene.controls.empty()) {
+        std::string used;
+        for (const core::Control& c : scene.controls) {
+            char b[128];
+            auto it = values.find(c.name);
+            std::snprintf(b, sizeof b, "%s%s = %g %s%s", used.empty() ? "" : ", ", c.name.c_str(), it != values.end() ? it->second : c.initial, c.unit.c_str(),
+                          it != values.end() ? "" : " (initial)");
+            used += b;
+        }
+        std::printf("controls %s\n", used.c_str());
+    }
+    if (stale > 0) std::printf("clean  removed %d file%s of an earlier run from %s\n", stale, stale == 1 ? "" : "s", dir.c_str());
     core::Image gl, vk;
     core::Trace glTrace, vkTrace;
     if (wantGl) {
@@ -103,7 +170,7 @@ int run(const RenderArgs& a) {
         const auto dev = b->device();
         std::printf("gl     %s | %s | %s\n", dev.driver.c_str(), dev.renderer.c_str(), dev.api.c_str());
         if (!(s = core::writeColorPng(gl, dir + "gl.png")) || !(s = core::writeDepthPng(gl, dir + "gl-depth.png")))
-            return fail(kFailure, s.message());
+            return fail(kOutput, s.message());
     }
     if (wantVk) {
         std::unique_ptr<backend_vk::VkBackend> b;
@@ -120,12 +187,12 @@ int run(const RenderArgs& a) {
             return fail(kFailure, std::to_string(b->validationMessageCount()) + " validation messages");
         }
         if (!(s = core::writeColorPng(vk, dir + "vk.png")) || !(s = core::writeDepthPng(vk, dir + "vk-depth.png")))
-            return fail(kFailure, s.message());
+            return fail(kOutput, s.message());
     }
     if (a.trace) {
         for (const auto& [want, name, t] : {std::tuple{wantGl, "gl-calls.txt", &glTrace}, std::tuple{wantVk, "vk-calls.txt", &vkTrace}}) {
             if (!want) continue;
-            if (core::Status s = core::writeFileWhole(dir + name, listing(*t)); !s) return fail(kFailure, s.message());
+            if (core::Status s = core::writeFileWhole(dir + name, listing(*t)); !s) return fail(kOutput, s.message());
             std::printf("trace  %s%s: %zu %s calls\n", dir.c_str(), name, t->calls.size(), t == &glTrace ? "OpenGL" : "Vulkan");
         }
     }
@@ -138,7 +205,7 @@ int run(const RenderArgs& a) {
     core::Status s = core::writeDiffPng(gl, vk, dir + "diff.png");
     if (s) s = core::writeErrorMaskPng(gl, vk, tol, dir + "mask.png");
     if (s) s = core::writeSideBySidePng(gl, vk, dir + "side-by-side.png");
-    if (!s) return fail(kFailure, s.message());
+    if (!s) return fail(kOutput, s.message());
     std::printf("wrote  %sgl.png vk.png diff.png mask.png side-by-side.png gl-depth.png vk-depth.png\n", dir.c_str());
     std::printf("compare (%s)\n%s\n", tol.describe().c_str(), cmp.summary().c_str());
     return cmp.pass() ? kOk : kMismatch;
@@ -158,6 +225,8 @@ void addRender(CLI::App& app, int& result) {
     cmd->add_option("--control", args->controls, "set a control, NAME=VALUE (repeatable; `lockstep list` shows each model's)");
     cmd->add_flag("--validation", args->validation, "enable the Vulkan validation layers; any message fails");
     cmd->add_flag("--trace", args->trace, "also write the API calls each backend made: gl-calls.txt and vk-calls.txt");
+    cmd->add_option("--max-memory", args->maxMemory, "memory a model file may make Lockstep allocate, e.g. 8G (default 4G; same as --limit memory=SIZE)");
+    cmd->add_option("--limit", args->limits, "raise a reader limit, NAME=VALUE: memory, file-size (256M), nodes (100000), texture-side (16384), json-depth (256)");
     cmd->callback([args, &result] { result = run(*args); });
 }
 

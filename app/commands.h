@@ -1,10 +1,11 @@
-// app/commands.h — the `lockstep` subcommands. Exit codes: 0 done, 1 buffers disagree, 2 bad usage/input.
+// app/commands.h — the `lockstep` subcommands. Exit codes: 0 done, 1 buffers disagree, 2 bad usage/input,
+// 3 a backend failed, 4 an output could not be written (the message gives the OS's reason).
 #pragma once
 #include <CLI/CLI.hpp>
 
 namespace lockstep::app {
 
-enum Exit { kOk = 0, kMismatch = 1, kBadInput = 2, kFailure = 3 };
+enum Exit { kOk = 0, kMismatch = 1, kBadInput = 2, kFailure = 3, kOutput = 4 };
 
 // Each registers its subcommand; the callback stores the exit code in `result`.
 void addRender(CLI::App& app, int& result);

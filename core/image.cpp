@@ -33,8 +33,15 @@ Status writeWhole(const std::string& path, const std::vector<unsigned char>& byt
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) return Status::error(path + ": cannot create (" + std::strerror(errno) + ")");
     const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    int err = ok ? 0 : errno;
+    const bool flushed = std::fflush(f) == 0;
+    if (!flushed && !err) err = errno;
     const bool closed = std::fclose(f) == 0;
-    if (!ok || !closed) { std::remove(tmp.c_str()); return Status::error(path + ": write failed"); }
+    if (!closed && !err) err = errno;
+    if (!ok || !flushed || !closed) {
+        std::remove(tmp.c_str());
+        return Status::error(path + ": write failed (" + std::strerror(err ? err : EIO) + ")");
+    }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         std::remove(tmp.c_str());
         return Status::error(path + ": cannot rename into place (" + std::strerror(errno) + ")");

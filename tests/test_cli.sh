@@ -33,5 +33,29 @@ check trace 0 "vk-calls.txt: [0-9]+ Vulkan calls" -- render --trace --size 64x64
 grep -q "gluPerspective(35, 1, " "$out/trace/gl-calls.txt" && grep -q "glRotated(" "$out/trace/gl-calls.txt" && grep -q "glPushMatrix()" "$out/trace/gl-calls.txt" &&
   grep -q "vkCreateGraphicsPipelines(" "$out/trace/vk-calls.txt" && grep -q "vkCmdDrawIndexed(" "$out/trace/vk-calls.txt" &&
   echo "ok   trace_files" && passes=$((passes+1)) || { echo "FAIL trace_files"; fails=$((fails+1)); }
+# Garbage numbers are refused by name; an out-of-range control is clamped with a warning and echoed.
+check time_nan 2 "--time nan: expected a finite number of seconds" -- render --time nan --out "$out/x"
+check time_inf 2 "--time inf: expected a finite number of seconds" -- render --time inf --out "$out/x"
+check control_nan 2 "--control speed = nan: not a finite value \(expected a number in 0\.\." -- render --control speed=nan --out "$out/x"
+check control_inf 2 "--control sweep = -inf: not a finite value" -- render --control sweep=-inf --out "$out/x"
+check control_clamped 0 "warning: --control speed = 99999 is outside 0\.\.[0-9]+ rpm: clamped to [0-9]+" -- render --backend gl --size 16x16 --control speed=99999 --out "$out/clamp"
+grep -qE "^controls speed = [0-9]+ rpm, sweep = [0-9.]+ deg \(initial\)" "$out/control_clamped.log" && echo "ok   controls_echoed" && passes=$((passes+1)) || { echo "FAIL controls_echoed"; sed 's/^/  | /' "$out/control_clamped.log"; fails=$((fails+1)); }
+# Limits: a bad value is refused; a file over the memory budget names the limit.
+check bad_max_memory 2 "--max-memory 'lots'" -- render --max-memory lots --out "$out/x"
+check bad_limit 2 "unknown limit 'frobs'" -- render --limit frobs=3 --out "$out/x"
+"$bin" export desk-fan "$out/fan.glb" >/dev/null 2>&1
+check memory_limit 2 "past the memory limit of 64 KiB .*--max-memory" -- render "$out/fan.glb" --max-memory 64K --out "$out/x"
+check fan_glb_ok 0 "wrote" -- render "$out/fan.glb" --backend gl --size 16x16 --out "$out/fanglb"
+# Stale output: the files of an earlier run (and temporary files of a killed one) are removed, nothing else.
+mkdir -p "$out/stale"; touch "$out/stale/vk.png" "$out/stale/side-by-side.png" "$out/stale/gl.png.tmp.4242" "$out/stale/notes.txt"
+check stale 0 "clean  removed 3 files of an earlier run" -- render --backend gl --size 16x16 --out "$out/stale"
+[ ! -e "$out/stale/vk.png" ] && [ ! -e "$out/stale/gl.png.tmp.4242" ] && [ -e "$out/stale/notes.txt" ] && [ -s "$out/stale/gl.png" ] &&
+  echo "ok   stale_files" && passes=$((passes+1)) || { echo "FAIL stale_files"; ls -la "$out/stale"; fails=$((fails+1)); }
+# Output errors exit 4 with the OS's reason (3 is a backend failure).
+check out_not_dir 4 "--out '/dev/null/x': cannot create folder \(Not a directory\)" -- render --backend gl --size 16x16 --out /dev/null/x
+mkdir -p "$out/blocked/gl.png"
+check out_write_fails 4 "gl.png: cannot rename into place \(Is a directory\)" -- render --backend gl --size 16x16 --out "$out/blocked"
+check export_write_fails 4 "cannot create .*\(No such file or directory\)" -- export desk-fan "$out/no/such/folder/x.glb"
+check export_bad_name 2 "must end in .gltf or .glb" -- export desk-fan "$out/x.obj"
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
