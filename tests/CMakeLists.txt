@@ -41,3 +41,7 @@ foreach(f ${case_files})
   endforeach()
 endforeach()
 add_test(NAME lint.cases COMMAND lockstep lint ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+
+# The malformed-input corpus (tests/malformed/generate.py): each input's exact exit code and stderr.
+add_test(NAME malformed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/malformed)
+set_tests_properties(malformed PROPERTIES ENVIRONMENT "${_env}")
