@@ -12,6 +12,7 @@ endif()
 option(LOCKSTEP_TESTS "Build the tests" ON)
 option(LOCKSTEP_BENCH "Build the benchmarks" ON)
 option(LOCKSTEP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(LOCKSTEP_FUZZ "Build only core and the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 
 # Warnings on everywhere; no FMA contraction so that core's float math rounds like Mesa's.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
@@ -33,6 +34,13 @@ pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
+if(LOCKSTEP_FUZZ)  # `make fuzz-readers`: core and the harnesses, with ASan + UBSan + fuzzer coverage
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(core)
 add_subdirectory(shaders)
 add_subdirectory(backend_gl)

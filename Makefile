@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= 2
 export XDG_RUNTIME_DIR ?= $(CURDIR)/$(BUILD)/xdg-runtime
 
-.PHONY: demo test build deps bench clean
+.PHONY: demo test build deps bench clean fuzz-readers
 
 deps:
 	@./scripts/install-deps.sh
@@ -25,6 +25,12 @@ test: build
 
 bench: build
 	./scripts/bench.sh $(BUILD) docs/bench.md
+
+# libFuzzer harnesses of the glTF/GLB, 3DS and case readers, FUZZ_SECONDS each (tests/fuzz/run.sh).
+FUZZ_SECONDS ?= 60
+fuzz-readers: build
+	@./scripts/install-deps.sh --fuzz
+	./tests/fuzz/run.sh $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) out

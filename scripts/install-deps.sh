@@ -13,6 +13,8 @@ pkgs=(
   libassimp-dev
   xvfb xauth python3
 )
+# `make fuzz-readers` only (not make test): clang with libFuzzer and the sanitizer runtimes.
+if [ "${1:-}" = --fuzz ]; then pkgs+=(clang-14 libclang-rt-14-dev); fi
 
 missing=()
 for p in "${pkgs[@]}"; do

@@ -249,8 +249,11 @@ private:
             const unsigned id = u16(o);
             const std::uint32_t len = u32(o + 2);
             if (len < 6 || len > end - o) {
-                problem("chunk " + hex4(id) + " at offset " + std::to_string(o) + " claims " + std::to_string(len) +
-                        " bytes, but " + (len < 6 ? std::string("a chunk header alone is 6") : std::to_string(end - o) + " remain in its parent"));
+                // A length field that does not fit its parent: refused here (assimp would throw, and its
+                // 3DS loader leaks what it had built on that path).
+                refuse("chunk " + hex4(id) + " at offset " + std::to_string(o) + " claims " + std::to_string(len) +
+                       " bytes, but " + (len < 6 ? std::string("a chunk header alone is 6") : std::to_string(end - o) + " remain in its parent") +
+                       " (wrong chunk length)");
                 return;
             }
             chunk(id, o + 6, o + len, depth, parent, o);

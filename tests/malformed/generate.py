@@ -426,6 +426,20 @@ case("case-top-level-array", "[]")
 case("case-size-float", lambda c: c.__setitem__("size", [32.5, 32]))
 case("case-inline-index-past-vertices", lambda c: c["nodes"].__setitem__(0, {"mesh": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [0, 1, 3]}}))
 
+# ------------------------------------------------------------------ fuzzer finds (tests/fuzz/crashes)
+crashes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "crashes")
+for fn in sorted(os.listdir(crashes)) if os.path.isdir(crashes) else []:
+    if fn.endswith(".md"):
+        continue
+    data = open(os.path.join(crashes, fn), "rb").read()
+    kind = fn.split("-", 1)[0]
+    if kind == "case":
+        emit("fuzz-" + fn + ".json", data, "lint")
+    elif kind == "3ds":
+        emit("fuzz-" + fn + ".3ds", data)
+    else:
+        emit("fuzz-" + fn + (".glb" if data[:4] == b"glTF" else ".gltf"), data)
+
 with open(os.path.join(out, "manifest.tsv"), "w") as f:
     for name, cmd, file in manifest:
         f.write("%s\t%s\t%s\n" % (name, cmd, file))
