@@ -7,7 +7,7 @@ JOBS ?= 2
 PREFIX ?= /usr/local
 export XDG_RUNTIME_DIR ?= $(CURDIR)/$(BUILD)/xdg-runtime
 
-.PHONY: demo test build build-lockstep install deps bench clean
+.PHONY: demo test build build-lockstep install deps bench clean fuzz-readers
 
 deps:
 	@./scripts/install-deps.sh
@@ -35,6 +35,12 @@ install: build-lockstep
 
 bench: build
 	./scripts/bench.sh $(BUILD) docs/bench.md
+
+# libFuzzer harnesses of the glTF/GLB, 3DS and case readers, FUZZ_SECONDS each (tests/fuzz/run.sh).
+FUZZ_SECONDS ?= 60
+fuzz-readers: build
+	@./scripts/install-deps.sh --fuzz
+	./tests/fuzz/run.sh $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) out
