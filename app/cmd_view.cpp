@@ -27,6 +27,7 @@
 #include "backend_vk/vk_backend.h"
 #include "backend_vk/vk_swapchain.h"
 #include "core/image.h"
+#include "core/io/case_file.h"
 #include "core/io/load.h"
 
 // From glfw3native.h (which drags in Xrandr headers, and Xlib's `#define Status int`): the X11
@@ -207,7 +208,9 @@ void onScroll(GLFWwindow* win, double, double dy) {
     in->st->camera.move(viewer::Frame3::Own, {0, 0, -dy * in->st->moveStep()});
 }
 
-int run(const ViewArgs& a) {
+struct CliInfo { bool sizeGiven = false; };
+
+int run(const ViewArgs& a, const CliInfo& cli) {
     int w = 0, h = 0;
     if (!parseSize(a.size, w, h)) return fail(kBadInput, "--size '" + a.size + "': expected WxH with 16..4096, e.g. 640x480");
     if (a.backend != "gl" && a.backend != "vk" && a.backend != "split") return fail(kBadInput, "--backend '" + a.backend + "': expected gl, vk or split");
@@ -216,8 +219,19 @@ int run(const ViewArgs& a) {
     if (!backend_gl::parseGlDriver(a.glDriver, driver))
         return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
     core::Scene scene;
-    if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
-    ViewState st(scene);
+    std::unique_ptr<ViewState> state;
+    const bool isCase = a.model.size() > 5 && a.model.compare(a.model.size() - 5, 5, ".json") == 0;
+    if (isCase) {
+        core::io::Case c;
+        if (core::Status s = core::io::loadCase(a.model, c); !s) return fail(kBadInput, s.message());
+        state = std::make_unique<ViewState>(c.frame, c.name);
+        scene.name = c.name;
+        if (!cli.sizeGiven) w = c.frame.width, h = c.frame.height;
+    } else {
+        if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
+        state = std::make_unique<ViewState>(scene);
+    }
+    ViewState& st = *state;
     if (a.keys) {
         for (const auto& b : st.bindings()) std::printf("  %-18s %s\n", b.key.c_str(), b.what.c_str());
         return kOk;
@@ -362,9 +376,9 @@ int run(const ViewArgs& a) {
 void addView(CLI::App& app, int& result) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand("view", "Show a model in a window on GL, Vulkan or both (split), and drive it with keys, mouse or a script");
-    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`) or a .gltf/.glb/.3ds file")->capture_default_str();
+    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`), a .gltf/.glb/.3ds file or a case .json")->capture_default_str();
     cmd->add_option("--backend", args->backend, "gl (GL window), vk (Vulkan swapchain) or split (GL | VK | difference)")->capture_default_str();
-    cmd->add_option("--size", args->size, "size of each picture WxH (split: the window is three of them wide)")->capture_default_str();
+    CLI::Option* size = cmd->add_option("--size", args->size, "size of each picture WxH (split: the window is three of them wide; a case: its own size)")->capture_default_str();
     cmd->add_option("--gl-driver", args->glDriver, "split: the offscreen GL driver (osmesa, softpipe, egl, zink)")->capture_default_str();
     cmd->add_option("--frames", args->frames, "draw N frames with a fixed 1/30 s clock, then exit");
     cmd->add_option("--script", args->script, "timed keys, control values and camera moves (see app/viewer/script.h)");
@@ -372,7 +386,7 @@ void addView(CLI::App& app, int& result) {
     cmd->add_flag("--keys", args->keys, "print the key bindings for the model and exit");
     cmd->add_flag("--tutor", args->tutor, "show the tutor panel in scripted runs too (it is on in interactive ones)");
     cmd->add_flag("--no-tutor", args->noTutor, "hide the tutor panel");
-    cmd->callback([args, &result] { result = run(*args); });
+    cmd->callback([args, size, &result] { result = run(*args, CliInfo{size->count() > 0}); });
 }
 
 }  // namespace lockstep::app

@@ -22,6 +22,7 @@ check view_keys_camera 0 "Ctrl\+<camera key>" -- view --keys
 check view_bad_backend 2 "--backend 'dx12'" -- view --backend dx12
 check view_bad_size 2 "--size 'huge'" -- view --size huge
 check view_bad_model 2 "" -- view no-such-model
+check view_bad_case 2 "nope.json" -- view "$out/nope.json"
 printf '0 key J\n1 jump 3\n' >"$out/bad.txt"
 check view_bad_script 2 "bad.txt:2: unknown command 'jump'" -- view --script "$out/bad.txt"
 check view_missing_script 2 "cannot open the script" -- view --script "$out/none.txt"

@@ -93,6 +93,23 @@ ViewState::ViewState(core::Scene scene) : scene_(std::move(scene)) {
     camera = start_;
 }
 
+ViewState::ViewState(const core::Frame& caseFrame, const std::string& name) : case_(caseFrame) {
+    scene_.name = name;
+    const core::Mat4 m = core::matrixOf(caseFrame.view);
+    start_.set(glm::dmat4(m));
+    target = glm::dvec3(0.0);  // the world origin: cases draw about it
+    distance_ = std::max(0.5, glm::length(start_.eye()));
+    camera = start_;
+}
+
+core::Frame ViewState::base(int width, int height) const {
+    if (!case_) return core::evaluate(scene_, time, controls, width, height);
+    core::Frame f = *case_;
+    f.width = width;
+    f.height = height;
+    return f;
+}
+
 void ViewState::resetCamera() { camera = start_; }
 double ViewState::moveStep() const { return distance_ / 20.0; }
 
@@ -142,7 +159,7 @@ bool ViewState::hold(const std::string& name, double dt) {
 bool ViewState::key(const std::string& name) {
     if (controlKey(name, kStep) || cameraKey(name, 1.0)) return true;
     const core::Draw* first = nullptr;
-    const core::Frame f0 = core::evaluate(scene_, time, controls, 16, 16);
+    const core::Frame f0 = base(16, 16);
     if (!f0.draws.empty()) first = &f0.draws.front();
     const core::RenderState def;
     const core::RenderState& s = first ? first->state : def;
@@ -180,14 +197,16 @@ std::vector<Binding> ViewState::bindings() const {
 }
 
 core::Frame ViewState::frame(int width, int height) const {
-    core::Frame f = core::evaluate(scene_, time, controls, width, height);
+    core::Frame f = base(width, height);
     const core::Ops lookAtView = f.view;
 
     // --- projection ---
     const double a = double(width) / double(height);
     const core::Camera& cam = scene_.camera;
     const double tanHalf = std::tan(cam.fovy * 3.14159265358979323846 / 360.0);
-    if (projection == Projection::Ortho) {
+    if (case_) {
+        // the case's own projection
+    } else if (projection == Projection::Ortho) {
         const double h = tanHalf * distance_;
         f.projection = {core::Op::ortho(-h * a, h * a, -h, h, cam.zNear, cam.zFar)};
     } else if (projection == Projection::Zs) {
@@ -200,7 +219,9 @@ core::Frame ViewState::frame(int width, int height) const {
     f.view = {core::Op::loadMatrix(camera.array())};
     for (std::size_t i = 0; i < f.lights.size(); i++) {
         core::Light& l = f.lights[i];
-        if (i < scene_.lights.size() && scene_.lights[i].modelview.empty() && sameOps(l.modelview, lookAtView))
+        const bool world = case_ ? !l.modelview.empty() && sameOps(l.modelview, lookAtView)
+                                 : i < scene_.lights.size() && scene_.lights[i].modelview.empty() && sameOps(l.modelview, lookAtView);
+        if (world)
             l.modelview = lightBeforeLookAt ? core::Ops{} : f.view;
         if (lightOn[i]) l.enabled = *lightOn[i];
     }
@@ -261,7 +282,7 @@ core::Frame ViewState::frame(int width, int height) const {
 }
 
 core::Status ViewState::dragOp(const std::string& node, int op, int arg, double value) {
-    const core::Frame f = core::evaluate(scene_, time, controls, 16, 16);
+    const core::Frame f = base(16, 16);
     for (const core::Draw& d : f.draws)
         for (const core::NodeXform& l : d.chain) {
             if (l.node != node) continue;
@@ -282,7 +303,7 @@ core::Status ViewState::dragMaterial(const std::string& node, const std::string&
     if (pname != "ambient" && pname != "diffuse" && pname != "specular" && pname != "emission" && pname != "shininess")
         return core::Status::error("drag: material '" + pname + "': expected ambient, diffuse, specular, emission or shininess");
     if (component < 0 || component > (pname == "shininess" ? 0 : 3)) return core::Status::error("drag: material " + pname + ": component out of range");
-    const core::Frame f = core::evaluate(scene_, time, controls, 16, 16);
+    const core::Frame f = base(16, 16);
     if (std::none_of(f.draws.begin(), f.draws.end(), [&](const core::Draw& d) { return d.name == node; }))
         return core::Status::error("drag: no drawn node '" + node + "' in " + scene_.name);
     for (MaterialEdit& e : materialEdits)

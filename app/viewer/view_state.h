@@ -39,6 +39,10 @@ struct Binding {
 class ViewState {
 public:
     explicit ViewState(core::Scene scene);
+    // A conformance case (`lockstep view CASE.json`): its Frame as it is (projection, lights,
+    // draws; no animation or controls), with the view replaced by [C] = the case's view matrix
+    // so that the camera keys work; P (projection) does nothing.
+    ViewState(const core::Frame& caseFrame, const std::string& name);
 
     const core::Scene& scene() const { return scene_; }
     core::Frame frame(int width, int height) const;
@@ -101,7 +105,9 @@ public:
     void toggleSwap(const std::string& node);
 
 private:
+    core::Frame base(int width, int height) const;  // evaluate(), or the case's Frame
     core::Scene scene_;
+    std::optional<core::Frame> case_;
     CameraMatrix start_;
     double distance_ = 1.0;
     bool cameraKey(const std::string& name, double amount);
