@@ -281,7 +281,7 @@ int run(const ViewArgs& a, const CliInfo& cli) {
     for (core::Backend* b : {static_cast<core::Backend*>(gl.get()), static_cast<core::Backend*>(vk.get())})
         if (b) std::printf("%s: %s | %s | %s\n", std::string(b->name()).c_str(), b->device().driver.c_str(), b->device().renderer.c_str(),
                            b->device().api.c_str());
-    if (presenter) std::printf("%s", presenter->info().c_str());
+    bool presenterShown = false;  // its swapchain exists after the first present
 
     // --- the loop: script lines, frame, draw, present, screenshots ---
     viewer::TutorInfo tutorInfo;
@@ -291,7 +291,18 @@ int run(const ViewArgs& a, const CliInfo& cli) {
         glfwPollEvents();
         std::vector<std::string> shots;
         bool quit = false;
-        if (core::Status s = viewer::applyFrame(script, k, st, shots, quit); !s) return fail(kBadInput, s.message());
+        int resizeW = 0, resizeH = 0;
+        if (core::Status s = viewer::applyFrame(script, k, st, shots, quit, &resizeW, &resizeH); !s) return fail(kBadInput, s.message());
+        if (resizeW > 0) {  // a scripted resize: wait (up to 2 s) until the framebuffer has the new size
+            const int want = (split ? 3 * resizeW + 2 * kGap : resizeW) + panelW;
+            glfwSetWindowSize(win, want, resizeH);
+            for (int i = 0; i < 40; i++) {
+                int cw = 0, ch = 0;
+                glfwGetFramebufferSize(win, &cw, &ch);
+                if (cw == want && ch == resizeH) break;
+                glfwWaitEventsTimeout(0.05);
+            }
+        }
         if (scripted && k == frames - 1 && !a.screenshot.empty()) shots.push_back(a.screenshot);
         if (input.screenshot) shots.push_back("lockstep-view-" + std::to_string(++shotCount) + ".png"), input.screenshot = false;
 
@@ -357,6 +368,7 @@ int run(const ViewArgs& a, const CliInfo& cli) {
             bool presented = false;
             if (core::Status s = presenter->present(pic, fbW, fbH, wantShot ? &shot : nullptr, presented); !s)
                 return fail(kFailure, s.message());
+            if (presented && (!presenterShown || resizeW > 0)) std::printf("%s", presenter->info().c_str()), presenterShown = true;
         }
         for (const std::string& path : shots) {
             if (core::Status s = core::writeColorPng(shot, path); !s) return fail(kFailure, s.message());

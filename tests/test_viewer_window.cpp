@@ -150,6 +150,33 @@ TEST(ViewerWindow, TutorDragChangesBothImagesTheSameWay) {
     EXPECT_GT(rgbDiffering(r.shot, kW + kGap, before), 100u) << "the drags did not change the Vulkan picture";
 }
 
+// A scripted resize: the GL window's FBO and the Vulkan swapchain are recreated, the projection
+// takes the new aspect, and the window still shows exactly the offscreen picture.
+TEST(ViewerWindow, ResizeKeepsThePictureExact) {
+    const char* script = "0 time 1\n0 pause\n1 resize 200 90\n2 turn own x -6\n";
+    for (const char* backend : {"gl", "vk"}) {
+        Backends& b = backends();
+        ASSERT_TRUE(b.glStatus.ok() && b.vkStatus.ok());
+        const std::string dir = outDir(), path = dir + "/resize-script.txt", shot = dir + "/resize-" + backend + ".png";
+        std::ofstream(path) << script;
+        const std::string cmd = std::string("'") + LOCKSTEP_BIN + "' view desk-fan --backend " + backend + " --size 120x120 --script '" + path +
+                                "' --screenshot '" + shot + "' > '" + dir + "/resize-" + backend + ".log' 2>&1";
+        ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        core::Image got, want;
+        ASSERT_TRUE(core::readColorPng(shot, got).ok());
+        ASSERT_EQ(got.width, 200) << backend;
+        ASSERT_EQ(got.height, 90) << backend;
+        Script s;
+        ASSERT_TRUE(app::viewer::parseScript(script, "resize", core::models::deskFan(), s).ok());
+        ViewState st(core::models::deskFan());
+        ASSERT_TRUE(app::viewer::runScriptTo(s, s.lastFrame(), st).ok());
+        const core::Frame f = st.frame(200, 90);
+        EXPECT_DOUBLE_EQ(f.projection[0].v[1], 200.0 / 90.0);  // gluPerspective's aspect
+        ASSERT_TRUE(b.vk->render(f, want).ok());
+        EXPECT_EQ(rgbDiffering(got, 0, want), 0u) << backend;
+    }
+}
+
 // The manual's own sequence, issued to GL: glLoadIdentity; glRotated(-5, 0, 1, 0); glMultMatrixd(C)
 // (own axes) and glLoadMatrixd(C); glRotated(-5, 0, 1, 0) (world axes), read back with
 // glGetFloatv(GL_MODELVIEW_MATRIX): the viewer's [C] after the same turns, in double, rounds to it.

@@ -31,7 +31,7 @@ struct VerbSpec {
 };
 const VerbSpec kVerbs[] = {{"key", 1}, {"hold", 2}, {"control", 2}, {"time", 1}, {"play", 0}, {"pause", 0},
                            {"speed", 1}, {"turn", 3}, {"move", 3}, {"orbit", 2}, {"projection", 1},
-                           {"screenshot", 1}, {"quit", 0}, {"drag", 5}, {"swap", 1}};
+                           {"screenshot", 1}, {"quit", 0}, {"drag", 5}, {"swap", 1}, {"resize", 2}};
 
 // Applies a drag line to `st` (also used to check it while parsing).
 Status drag(const std::vector<std::string>& a, ViewState& st) {
@@ -77,7 +77,7 @@ Status parseScript(const std::string& text, const std::string& file, const core:
         const VerbSpec* spec = nullptr;
         for (const VerbSpec& v : kVerbs) if (l.verb == v.verb) spec = &v;
         if (!spec)
-            return bad("unknown command '" + l.verb + "' (key, hold, control, time, play, pause, speed, turn, move, orbit, projection, drag, swap, screenshot, quit)");
+            return bad("unknown command '" + l.verb + "' (key, hold, control, time, play, pause, speed, turn, move, orbit, projection, drag, swap, resize, screenshot, quit)");
         if (int(l.args.size()) != spec->args)
             return bad("'" + l.verb + "' takes " + std::to_string(spec->args) + " argument(s), got " + std::to_string(l.args.size()));
         double v = 0;
@@ -102,6 +102,9 @@ Status parseScript(const std::string& text, const std::string& file, const core:
             if (a[0] != "x" && a[0] != "y" && a[0] != "z") return bad("'" + a[0] + "': expected the axis x, y or z");
             if (!number(a[1], v)) return bad("'" + a[1] + "' is not a number");
         }
+        if (l.verb == "resize")
+            for (const std::string& x : a)
+                if (!number(x, v) || v < 16 || v > 4096 || v != double(int(v))) return bad("resize '" + x + "': expected a whole number of pixels, 16..4096");
         if (l.verb == "projection" && a[0] != "perspective" && a[0] != "ortho" && a[0] != "zs")
             return bad("'" + a[0] + "': expected perspective, ortho or zs");
         if (l.verb == "drag") {
@@ -135,7 +138,7 @@ Status loadScript(const std::string& path, const core::Scene& scene, Script& out
     return parseScript(text.str(), path, scene, out);
 }
 
-Status applyFrame(const Script& s, int frame, ViewState& st, std::vector<std::string>& screenshots, bool& quit) {
+Status applyFrame(const Script& s, int frame, ViewState& st, std::vector<std::string>& screenshots, bool& quit, int* resizeW, int* resizeH) {
     for (const ScriptLine& l : s.lines) {
         if (l.frame != frame) continue;
         const auto& a = l.args;
@@ -155,6 +158,7 @@ Status applyFrame(const Script& s, int frame, ViewState& st, std::vector<std::st
         else if (l.verb == "quit") quit = true;
         else if (l.verb == "drag") LOCKSTEP_TRY(drag(a, st));
         else if (l.verb == "swap") st.toggleSwap(a[0]);
+        else if (l.verb == "resize" && resizeW && resizeH) { *resizeW = std::stoi(a[0]); *resizeH = std::stoi(a[1]); }
     }
     return {};
 }

@@ -16,6 +16,7 @@
 //   FRAME drag material NODE PNAME COMPONENT VALUE   (ambient|diffuse|specular|emission|shininess)
 //   FRAME drag light I PNAME COMPONENT VALUE          (position|ambient|diffuse|specular|spot_direction)
 //   FRAME swap NODE                         tutor: the node's glTranslated and glRotated trade places
+//   FRAME resize W H                        the window: each picture becomes W x H (16..4096)
 //   FRAME screenshot PATH                   write the window's picture after this frame is shown
 //   FRAME quit                              stop after this frame
 // In scripted runs the clock is fixed: every frame advances a playing animation by 1/30 s, so a
@@ -47,8 +48,9 @@ core::Status parseScript(const std::string& text, const std::string& file, const
 core::Status loadScript(const std::string& path, const core::Scene& scene, Script& out);
 
 // Applies the script's lines for frame `frame` to `state`. Screenshot paths are appended to
-// `screenshots`; `quit` is set by a quit line.
-core::Status applyFrame(const Script& s, int frame, ViewState& state, std::vector<std::string>& screenshots, bool& quit);
+// `screenshots`; `quit` is set by a quit line; a resize line sets *resizeW / *resizeH when given.
+core::Status applyFrame(const Script& s, int frame, ViewState& state, std::vector<std::string>& screenshots, bool& quit,
+                        int* resizeW = nullptr, int* resizeH = nullptr);
 
 // What a scripted run has shown at frame `frame`: frames 0..frame applied, with the fixed clock
 // advancing between them (the state the window draws for that frame).
