@@ -1,7 +1,10 @@
 // tests/test_viewer.cpp — the viewer's state without a window: keys, toggles, projections, scripts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "app/viewer/script.h"
+#include "app/viewer/split.h"
 #include "app/viewer/view_state.h"
 #include "core/models.h"
 
@@ -207,6 +210,34 @@ TEST(Tutor, SwapTranslateAndRotate) {
         return;
     }
     GTEST_SKIP() << "no node of the desk fan has both a translate and a rotate";
+}
+
+}  // namespace
+}  // namespace lockstep::app::viewer
+
+namespace lockstep::app::viewer {
+namespace {
+
+TEST(Split, OneLsbIsVisibleAndTheWorstPixelIsNamed) {
+    core::Image a, b;
+    a.resize(8, 4);
+    std::fill(a.rgba.begin(), a.rgba.end(), std::uint8_t(100));
+    std::fill(a.depth.begin(), a.depth.end(), 0.5f);
+    b = a;
+    EXPECT_EQ(agreement(a, b), "colour exact, depth exact (0 px differ)");
+    b.rgba[(1 * 8 + 2) * 4 + 1] = 101;  // 1 LSB at (2,1)
+    b.rgba[(3 * 8 + 6) * 4 + 0] = 60;   // 40 LSB at (6,3): the worst
+    const core::Image c = composite(a, b);
+    ASSERT_EQ(c.width, 3 * 8 + 2 * kGap);
+    auto heat = [&](int x, int y) { return &c.rgba[(std::size_t(y) * c.width + 2 * (8 + kGap) + x) * 4]; };
+    EXPECT_EQ(heat(0, 0)[0] + heat(0, 0)[1] + heat(0, 0)[2], 0);  // equal: black
+    const std::uint8_t* one = heat(2, 1);
+    EXPECT_GE(std::max({one[0], one[1], one[2]}), 200) << "1 LSB must be clearly visible";
+    const std::uint8_t* forty = heat(6, 3);
+    EXPECT_NE(forty[0] * 65536 + forty[1] * 256 + forty[2], one[0] * 65536 + one[1] * 256 + one[2]) << "40 LSB looks like 1 LSB";
+    EXPECT_EQ(c.rgba[(std::size_t(1) * c.width + 8 + kGap + 2) * 4 + 1], 101);  // the VK panel shows b
+    const std::string s = agreement(a, b);
+    EXPECT_NE(s.find("2 px differ, max 40 LSB, worst pixel (6,3)"), std::string::npos) << s;
 }
 
 }  // namespace
