@@ -20,6 +20,7 @@
 
 #include "app/commands.h"
 #include "app/viewer/script.h"
+#include "app/viewer/split.h"
 #include "app/viewer/tutor.h"
 #include "app/viewer/view_state.h"
 #include "backend_gl/gl_backend.h"
@@ -27,6 +28,7 @@
 #include "backend_vk/vk_backend.h"
 #include "backend_vk/vk_swapchain.h"
 #include "core/image.h"
+#include "core/io/case_file.h"
 #include "core/io/load.h"
 
 // From glfw3native.h (which drags in Xrandr headers, and Xlib's `#define Status int`): the X11
@@ -43,6 +45,9 @@ namespace lockstep::app {
 namespace {
 
 using viewer::ViewState;
+using viewer::agreement;
+using viewer::composite;
+using viewer::kGap;
 
 struct ViewArgs {
     std::string model = "desk-fan";
@@ -83,58 +88,6 @@ std::string keyName(int key) {
         case GLFW_KEY_ESCAPE: return "Escape";
         default: return "";
     }
-}
-
-// GL | VK | heat map of the largest channel difference: black = equal, 1 LSB already bright blue,
-// then cyan, yellow, red at >= 128 LSB (log scale).
-constexpr int kGap = 4;
-core::Image composite(const core::Image& gl, const core::Image& vk) {
-    const int w = gl.width, h = gl.height;
-    core::Image out;
-    out.resize(3 * w + 2 * kGap, h);
-    std::fill(out.rgba.begin(), out.rgba.end(), std::uint8_t(64));
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            const std::size_t i = (std::size_t(y) * w + x) * 4;
-            auto put = [&](int panel, const std::uint8_t* c) {
-                std::uint8_t* d = &out.rgba[(std::size_t(y) * out.width + panel * (w + kGap) + x) * 4];
-                d[0] = c[0], d[1] = c[1], d[2] = c[2], d[3] = 255;
-            };
-            put(0, &gl.rgba[i]);
-            put(1, &vk.rgba[i]);
-            int dmax = 0;
-            for (int c = 0; c < 4; c++) dmax = std::max(dmax, std::abs(int(gl.rgba[i + c]) - int(vk.rgba[i + c])));
-            std::uint8_t heat[3] = {0, 0, 0};
-            if (dmax > 0) {
-                const double t = std::min(1.0, std::log2(double(dmax)) / 7.0);  // 1 LSB: 0, 128 LSB: 1
-                const double r = std::clamp(t * 3 - 1, 0.0, 1.0), g = std::clamp(t < 0.67 ? t * 3 : 3 - t * 3, 0.0, 1.0);
-                heat[0] = std::uint8_t(64 + 191 * r);
-                heat[1] = std::uint8_t(64 + 191 * g);
-                heat[2] = std::uint8_t(255 * (1 - r));
-            }
-            put(2, heat);
-        }
-    return out;
-}
-
-// The split view's numbers for one frame: what differs and the worst pixel.
-std::string agreement(const core::Image& gl, const core::Image& vk) {
-    const core::Comparison c = core::compare(gl, vk, core::Tolerance{});
-    int worst = 0, wx = -1, wy = -1;
-    for (int y = 0; y < gl.height; y++)
-        for (int x = 0; x < gl.width; x++) {
-            const std::size_t i = (std::size_t(y) * gl.width + x) * 4;
-            int d = 0;
-            for (int k = 0; k < 4; k++) d = std::max(d, std::abs(int(gl.rgba[i + k]) - int(vk.rgba[i + k])));
-            if (d > worst) worst = d, wx = x, wy = y;
-        }
-    char b[256];
-    if (worst == 0)
-        std::snprintf(b, sizeof b, "colour exact, depth %s (%zu px differ)", c.depthExact() ? "exact" : "differs", c.depthPixelsDiffering);
-    else
-        std::snprintf(b, sizeof b, "colour: %zu px differ, max %d LSB, worst pixel (%d,%d); depth %zu px differ", c.colorPixelsDiffering, worst,
-                      wx, wy, c.depthPixelsDiffering);
-    return b;
 }
 
 // `pic` at the left of a winW x winH picture, `panel` at its right edge.
@@ -207,7 +160,9 @@ void onScroll(GLFWwindow* win, double, double dy) {
     in->st->camera.move(viewer::Frame3::Own, {0, 0, -dy * in->st->moveStep()});
 }
 
-int run(const ViewArgs& a) {
+struct CliInfo { bool sizeGiven = false; };
+
+int run(const ViewArgs& a, const CliInfo& cli) {
     int w = 0, h = 0;
     if (!parseSize(a.size, w, h)) return fail(kBadInput, "--size '" + a.size + "': expected WxH with 16..4096, e.g. 640x480");
     if (a.backend != "gl" && a.backend != "vk" && a.backend != "split") return fail(kBadInput, "--backend '" + a.backend + "': expected gl, vk or split");
@@ -216,8 +171,19 @@ int run(const ViewArgs& a) {
     if (!backend_gl::parseGlDriver(a.glDriver, driver))
         return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
     core::Scene scene;
-    if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
-    ViewState st(scene);
+    std::unique_ptr<ViewState> state;
+    const bool isCase = a.model.size() > 5 && a.model.compare(a.model.size() - 5, 5, ".json") == 0;
+    if (isCase) {
+        core::io::Case c;
+        if (core::Status s = core::io::loadCase(a.model, c); !s) return fail(kBadInput, s.message());
+        state = std::make_unique<ViewState>(c.frame, c.name);
+        scene.name = c.name;
+        if (!cli.sizeGiven) w = c.frame.width, h = c.frame.height;
+    } else {
+        if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
+        state = std::make_unique<ViewState>(scene);
+    }
+    ViewState& st = *state;
     if (a.keys) {
         for (const auto& b : st.bindings()) std::printf("  %-18s %s\n", b.key.c_str(), b.what.c_str());
         return kOk;
@@ -267,7 +233,7 @@ int run(const ViewArgs& a) {
     for (core::Backend* b : {static_cast<core::Backend*>(gl.get()), static_cast<core::Backend*>(vk.get())})
         if (b) std::printf("%s: %s | %s | %s\n", std::string(b->name()).c_str(), b->device().driver.c_str(), b->device().renderer.c_str(),
                            b->device().api.c_str());
-    if (presenter) std::printf("%s", presenter->info().c_str());
+    bool presenterShown = false;  // its swapchain exists after the first present
 
     // --- the loop: script lines, frame, draw, present, screenshots ---
     viewer::TutorInfo tutorInfo;
@@ -277,7 +243,18 @@ int run(const ViewArgs& a) {
         glfwPollEvents();
         std::vector<std::string> shots;
         bool quit = false;
-        if (core::Status s = viewer::applyFrame(script, k, st, shots, quit); !s) return fail(kBadInput, s.message());
+        int resizeW = 0, resizeH = 0;
+        if (core::Status s = viewer::applyFrame(script, k, st, shots, quit, &resizeW, &resizeH); !s) return fail(kBadInput, s.message());
+        if (resizeW > 0) {  // a scripted resize: wait (up to 2 s) until the framebuffer has the new size
+            const int want = (split ? 3 * resizeW + 2 * kGap : resizeW) + panelW;
+            glfwSetWindowSize(win, want, resizeH);
+            for (int i = 0; i < 40; i++) {
+                int cw = 0, ch = 0;
+                glfwGetFramebufferSize(win, &cw, &ch);
+                if (cw == want && ch == resizeH) break;
+                glfwWaitEventsTimeout(0.05);
+            }
+        }
         if (scripted && k == frames - 1 && !a.screenshot.empty()) shots.push_back(a.screenshot);
         if (input.screenshot) shots.push_back("lockstep-view-" + std::to_string(++shotCount) + ".png"), input.screenshot = false;
 
@@ -343,6 +320,7 @@ int run(const ViewArgs& a) {
             bool presented = false;
             if (core::Status s = presenter->present(pic, fbW, fbH, wantShot ? &shot : nullptr, presented); !s)
                 return fail(kFailure, s.message());
+            if (presented && (!presenterShown || resizeW > 0)) std::printf("%s", presenter->info().c_str()), presenterShown = true;
         }
         for (const std::string& path : shots) {
             if (core::Status s = core::writeColorPng(shot, path); !s) return fail(kFailure, s.message());
@@ -362,9 +340,9 @@ int run(const ViewArgs& a) {
 void addView(CLI::App& app, int& result) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand("view", "Show a model in a window on GL, Vulkan or both (split), and drive it with keys, mouse or a script");
-    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`) or a .gltf/.glb/.3ds file")->capture_default_str();
+    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`), a .gltf/.glb/.3ds file or a case .json")->capture_default_str();
     cmd->add_option("--backend", args->backend, "gl (GL window), vk (Vulkan swapchain) or split (GL | VK | difference)")->capture_default_str();
-    cmd->add_option("--size", args->size, "size of each picture WxH (split: the window is three of them wide)")->capture_default_str();
+    CLI::Option* size = cmd->add_option("--size", args->size, "size of each picture WxH (split: the window is three of them wide; a case: its own size)")->capture_default_str();
     cmd->add_option("--gl-driver", args->glDriver, "split: the offscreen GL driver (osmesa, softpipe, egl, zink)")->capture_default_str();
     cmd->add_option("--frames", args->frames, "draw N frames with a fixed 1/30 s clock, then exit");
     cmd->add_option("--script", args->script, "timed keys, control values and camera moves (see app/viewer/script.h)");
@@ -372,7 +350,7 @@ void addView(CLI::App& app, int& result) {
     cmd->add_flag("--keys", args->keys, "print the key bindings for the model and exit");
     cmd->add_flag("--tutor", args->tutor, "show the tutor panel in scripted runs too (it is on in interactive ones)");
     cmd->add_flag("--no-tutor", args->noTutor, "hide the tutor panel");
-    cmd->callback([args, &result] { result = run(*args); });
+    cmd->callback([args, size, &result] { result = run(*args, CliInfo{size->count() > 0}); });
 }
 
 }  // namespace lockstep::app
