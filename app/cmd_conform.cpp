@@ -450,7 +450,7 @@ void addConform(CLI::App& app, int& result) {
     cmd->add_flag("--bisect", a->bisect, "on a failure, find the first draw whose buffers differ and show its state");
     cmd->add_option("--expect-renderer", a->expectRenderer, "fail (exit 3) unless the GL renderer string contains this");
     cmd->add_option("--expect-mesa", a->expectMesa, "fail (exit 3) unless the GL driver is this Mesa version");
-    cmd->add_option("--history", a->history, "earlier results.json files, oldest first: the report shows what changed");
+    cmd->add_option("--history", a->history, "an earlier results.json (repeat the option for several, oldest first): the report shows what changed")->allow_extra_args(false);
     cmd->add_option("--suite", a->suite, "run every run of this suite file (docs/conformance.md)");
     cmd->add_option("--suite-out", a->suiteOut, "folder for the suite's results (one subfolder per run)")->capture_default_str();
     cmd->add_flag("--quiet", a->quiet, "no progress bar or summary");
