@@ -48,3 +48,8 @@ set_tests_properties(conform PROPERTIES ENVIRONMENT "${_env}")
 # deploy/: the Kubernetes Job, the GitHub workflow and the scripts they run, run here as N shards and merged.
 add_test(NAME deploy COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_deploy.py $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/deploy ${PROJECT_SOURCE_DIR})
 set_tests_properties(deploy PROPERTIES ENVIRONMENT "${_env}")
+# The conformance runner's pure parts (statuses, retries, baselines, shards, JSON errors): CPU only.
+add_executable(lockstep_conform_unit_tests test_conform_unit.cpp ${PROJECT_SOURCE_DIR}/app/baseline.cpp ${PROJECT_SOURCE_DIR}/app/conform_json.cpp
+  ${PROJECT_SOURCE_DIR}/app/conform_shard.cpp ${PROJECT_SOURCE_DIR}/app/report.cpp)
+target_link_libraries(lockstep_conform_unit_tests PRIVATE lockstep_core nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(lockstep_conform_unit_tests DISCOVERY_TIMEOUT 60)
