@@ -11,6 +11,9 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <cerrno>
+#include <cstring>
+#include <sys/stat.h>
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -155,6 +158,12 @@ struct Planned {
 };
 
 core::Status findCases(const std::vector<std::string>& paths, std::vector<std::string>& files) {
+    for (const std::string& p : paths) {  // what core's finder would call "no such file or folder"
+        struct stat l {}, st {};
+        if (::lstat(p.c_str(), &l) != 0) continue;
+        if (::stat(p.c_str(), &st) != 0) return core::Status::error(p + ": cannot be followed (" + std::strerror(errno) + ")");
+        if (!S_ISDIR(st.st_mode) && !S_ISREG(st.st_mode)) return core::Status::error(p + ": not a case file or folder (a pipe, socket or device is not read)");
+    }
     try {
         LOCKSTEP_TRY(core::io::findCaseFiles(paths, files));
     } catch (const std::exception& e) {  // e.g. a symlink loop under a case folder

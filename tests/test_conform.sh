@@ -67,6 +67,8 @@ check results_fifo 2 "fifo.json: not a regular file" -- report --merge "$out/fif
 check results_folder 2 "empty: is a folder" -- report --merge "$out/empty" --out "$out/x"
 loop=$out/loop; mkdir -p "$loop"; cp "$cases/buffers/cull_none.json" "$loop/"; ln -s b.json "$loop/a.json"; ln -s a.json "$loop/b.json"
 check symlink_loop 2 "loop.*symbolic links.*loop/(a|b)\.json" -- conform "$loop"
+check case_fifo 2 "fifo.json: not a case file or folder" -- conform "$out/fifo.json"
+check case_symlink_loop 2 "loop/a.json: cannot be followed \(Too many levels of symbolic links\)" -- conform "$loop/a.json"
 check suite_fifo 2 "fifo.json: not a regular file" -- conform --suite "$out/fifo.json"
 
 # --- every status: Pass, Fail, ExpectedFail, UnexpectedPass, Flake, Skip, Crash, Timeout ---
