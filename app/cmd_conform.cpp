@@ -339,6 +339,8 @@ int runConform(ConformArgs a) {
     std::vector<Planned> mine;
     for (std::size_t k = 0; k < all.size(); k++)
         if (int(k % std::size_t(shard.count)) == shard.index) mine.push_back(all[k]);
+    if (mine.empty())
+        std::fprintf(stderr, "lockstep conform: shard %d of %d has no cases (the selection has %zu): nothing to run\n", shard.index, shard.count, all.size());
     if (a.list) {
         for (const Planned& p : mine) std::printf("%s\t%s%s\n", p.name.c_str(), p.file.c_str(), p.problem.empty() ? "" : "\t(not run)");
         return kOk;

@@ -148,6 +148,12 @@ check merge_interrupted 1 "incomplete: SIGINT .* was interrupted \(1 cases did n
 grep -q "INTERRUPTED" "$out/merged-interrupted/index.html" && ok merge_keeps_interrupted || bad merge_keeps_interrupted
 cmp -s "$out/kept.json" "$out/updated.json" && grep -q "update-baseline: not written" "$out/interrupt.log" && ok interrupt_keeps_baseline || bad interrupt_keeps_baseline "$out/interrupt.log"
 
+LOCKSTEP_CONFORM_TEST_HOOK="hang:buffers/clear_yellow" timeout 120 "$bin" conform --timeout 100 --results "$out/term.json" "$cases" >"$out/term.log" 2>&1 &
+pid=$!
+sleep 4; kill -TERM $pid; wait $pid; code=$?
+[ "$code" -eq 143 ] && python3 -c 'import json,sys; e=json.load(open(sys.argv[1]))["environment"]; assert e["interruptedBy"] == "SIGTERM"' "$out/term.json" &&
+  ok interrupt_sigterm || bad "interrupt_sigterm: exit $code" "$out/term.log"
+
 # --- shards: 1-based GitLab, 0-based Kubernetes and an explicit I/N give the same partition ---
 for i in 0 1 2; do
   CI_NODE_INDEX=$((i+1)) CI_NODE_TOTAL=3 "$bin" conform --list --shard gitlab "$src/tests/cases" >"$out/gitlab-$i.txt" 2>&1
