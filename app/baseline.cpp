@@ -125,11 +125,15 @@ core::Status writeBaseline(const std::string& path, const Baseline& old, const C
     Json list = Json::array();
     for (const CaseResult& r : cases) {
         std::string status, why;
-        if (r.status == "ExpectedFail" || r.status == "Skip") { status = r.expected; why = r.expectedWhy; }
+        if (r.status == "ExpectedFail" || r.status == "Skip") {
+            if (r.expectedSource.size() >= 13 && r.expectedSource.compare(r.expectedSource.size() - 13, 13, "known-failure") == 0) continue;  // stays in expectations.json
+            status = r.expected;
+            why = r.expectedWhy;
+        }
         else if (r.status == "Flake") { status = "Flake"; why = r.expected == "Flake" ? r.expectedWhy : "seen flaky on " + date + " (" + r.message + ")"; }
         else if (r.status == "Fail" || r.status == "Crash" || r.status == "Timeout") { status = r.status; why = "seen on " + date + ": " + r.message; }
         else continue;  // Pass, UnexpectedPass
-        if (status.empty()) continue;  // a known failure from expectations.json stays there
+        if (status.empty()) continue;
         if (why.size() > 400) why = why.substr(0, 400) + "…";
         list.push_back(Json{{"case", r.name}, {"status", status}, {"why", why}});
     }

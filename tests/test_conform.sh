@@ -125,6 +125,8 @@ assert c["status"] == "Crash" and "the baseline expects Fail, got Crash" in c["m
 # expectations.json "known-failure" entries act as a baseline Fail.
 echo '[{"case": "buffers/cull_none", "status": "known-failure", "measured": "m", "why": "a known defect"}]' > "$out/known.json"
 LOCKSTEP_CONFORM_TEST_HOOK="fail:buffers/cull_none" "$bin" conform --expectations "$out/known.json" --results "$out/known-fail.json" "$cases" >"$out/known-fail.log" 2>&1
+LOCKSTEP_CONFORM_TEST_HOOK="fail:buffers/cull_none" "$bin" conform --expectations "$out/known.json" --update-baseline "$out/known-baseline.json" "$cases" >"$out/known-update.log" 2>&1
+py known_failure_not_copied 'assert r[0]["configurations"][-1]["expected"] == [], r[0]' "$out/known-baseline.json"
 "$bin" conform --expectations "$out/known.json" --results "$out/known-pass.json" "$cases" >"$out/known-pass.log" 2>&1
 py known_failure_entries 'assert st[0]["buffers/cull_none"]["status"] == "ExpectedFail" and "a known defect" in st[0]["buffers/cull_none"]["message"]
 assert st[1]["buffers/cull_none"]["status"] == "UnexpectedPass", st[1]["buffers/cull_none"]["status"]' "$out/known-fail.json" "$out/known-pass.json"
