@@ -52,8 +52,8 @@ struct EdgeFlagGeometry {
 
 struct MeshGpu {
     Buffer positions, normals, colors, texcoords;
-    std::map<std::pair<bool, bool>, std::pair<Buffer, PrimitiveList>> lists;  // (flat, indexedPath)
-    std::map<std::pair<bool, bool>, EdgeFlagGeometry> edgeFlagged;         // same key, built on first use
+    std::map<std::string, std::pair<Buffer, PrimitiveList>> lists;  // by splitKey(SplitRules)
+    std::map<std::string, EdgeFlagGeometry> edgeFlagged;         // same key, built on first use
 };
 
 // Specialisation constants of ff.vert / ff.frag (the fixed-function state key), by slot.
@@ -80,7 +80,8 @@ struct PipelineKey {
     bool depthBias;
     unsigned variant;  // shaders::FFVariant bits: which ff.vert / ff.frag modules
     SpecData spec;
-    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec); }
+    bool clipViewport = false;  // ff.vert's FF_CLIP_VIEWPORT module (wide lines under a widened viewport)
+    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec, clipViewport); }
     bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
 };
 
@@ -198,6 +199,8 @@ struct VkBackend::Impl {
     uint32_t texturePoolUsed = 0;
     float maxPointSize = 1.0f, minLineWidth = 1.0f, maxLineWidth = 1.0f;
     VkShaderModule vert[shaders::kFFVariantCount] = {}, frag[shaders::kFFVariantCount] = {};  // by FFVariant bits
+    VkShaderModule vertClip[shaders::kFFClipVariantCount] = {};                              // FF_CLIP_VIEWPORT
+    float maxViewport[2] = {0, 0}, viewportBounds[2] = {0, 0};
     int positionForm = 0;  // ff.vert specialisation constant 0
 
     // target, recreated on size change
@@ -333,6 +336,7 @@ struct VkBackend::Impl {
             if (textureSetLayout) vkDestroyDescriptorSetLayout(device, textureSetLayout, nullptr);
             for (VkShaderModule m : vert) if (m) vkDestroyShaderModule(device, m, nullptr);
             for (VkShaderModule m : frag) if (m) vkDestroyShaderModule(device, m, nullptr);
+            for (VkShaderModule m : vertClip) if (m) vkDestroyShaderModule(device, m, nullptr);
             if (descriptorPool) vkDestroyDescriptorPool(device, descriptorPool, nullptr);
             if (pipelineLayout) vkDestroyPipelineLayout(device, pipelineLayout, nullptr);
             if (setLayout) vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
@@ -368,8 +372,8 @@ struct VkBackend::Impl {
 
     Status init(const VkOptions& opt);
     Status ensureTarget(int w, int h);
-    Status ensureMesh(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu*& gpu, const std::pair<Buffer, PrimitiveList>*& list);
-    Status ensureEdgeFlagged(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu& gpu, const PrimitiveList& list, const EdgeFlagGeometry*& out);
+    Status ensureMesh(const core::Mesh& mesh, const SplitRules& rules, MeshGpu*& gpu, const std::pair<Buffer, PrimitiveList>*& list);
+    Status ensureEdgeFlagged(const core::Mesh& mesh, const SplitRules& rules, MeshGpu& gpu, const PrimitiveList& list, const EdgeFlagGeometry*& out);
     Status pipeline(const PipelineKey& key, VkPipeline& out);
     Status uploadTexture(int w, int h, const std::uint8_t* rgba, TextureGpu& out);
     Status textureSet(const core::Draw* d, VkDescriptorSet& out);
@@ -477,6 +481,11 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     if (!f2.features.largePoints) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks the largePoints feature (glPointSize)");
     if (!f2.features.wideLines) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks the wideLines feature (glLineWidth)");
     if (!f2.features.fillModeNonSolid) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks fillModeNonSolid (glPolygonMode)");
+    if (!f2.features.shaderClipDistance) return Status::error(std::string("backend_vk: ") + props.deviceName + " lacks shaderClipDistance (wide lines at GL's viewport)");
+    maxViewport[0] = float(props.limits.maxViewportDimensions[0]);
+    maxViewport[1] = float(props.limits.maxViewportDimensions[1]);
+    viewportBounds[0] = props.limits.viewportBoundsRange[0];
+    viewportBounds[1] = props.limits.viewportBoundsRange[1];
     maxPointSize = props.limits.pointSizeRange[1];
     minLineWidth = props.limits.lineWidthRange[0];
     maxLineWidth = props.limits.lineWidthRange[1];
@@ -503,6 +512,7 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     on.features.largePoints = VK_TRUE;
     on.features.wideLines = VK_TRUE;
     on.features.fillModeNonSolid = VK_TRUE;
+    on.features.shaderClipDistance = VK_TRUE;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     qci.queueFamilyIndex = queueFamily;
@@ -633,6 +643,7 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
         LOCKSTEP_TRY(module(shaders::ffVertSpirv(v), vert[v]));
         LOCKSTEP_TRY(module(shaders::ffFragSpirv(v), frag[v]));
     }
+    for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v), vertClip[v]));
     if (const char* env = std::getenv("LOCKSTEP_VK_POSITION_FORM")) positionForm = std::atoi(env);  // experiments only
     const std::uint8_t white[4] = {255, 255, 255, 255};
     LOCKSTEP_TRY(uploadTexture(1, 1, white, dummyTexture));
@@ -695,7 +706,14 @@ Status VkBackend::Impl::ensureTarget(int w, int h) {
     return {};
 }
 
-Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu*& gpu,
+// The cache key of one way of splitting a mesh's primitives.
+static std::string splitKey(const SplitRules& r) {
+    std::string k = {r.flat ? 'f' : 's', r.indexedPath ? 'i' : 'n', r.asList ? 'l' : 'p'};
+    for (bool c : r.pipelineChunks) k += c ? '1' : '0';
+    return k;
+}
+
+Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, const SplitRules& rules, MeshGpu*& gpu,
                                    const std::pair<Buffer, PrimitiveList>*& list) {
     auto it = meshes.find(mesh.id);
     if (it == meshes.end()) {
@@ -721,11 +739,11 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool index
         it = meshes.emplace(mesh.id, std::move(m)).first;
     }
     gpu = &it->second;
-    auto key = std::make_pair(flat, indexedPath);
+    const std::string key = splitKey(rules);
     auto lit = gpu->lists.find(key);
     if (lit == gpu->lists.end()) {
         std::pair<Buffer, PrimitiveList> entry;
-        entry.second = convertPrimitives(mesh, flat, indexedPath);
+        entry.second = convertPrimitives(mesh, rules);
         LOCKSTEP_TRY(uploadArray(entry.second.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, entry.first, "indices"));
         lit = gpu->lists.emplace(key, std::move(entry)).first;
     }
@@ -735,9 +753,9 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, bool flat, bool index
 
 // Every triangle of `list` with three corners of its own (the mesh's attributes copied), a one-hot
 // corner coordinate and the triangle's internal-edge mask on each corner, drawn 0, 1, 2, ...
-Status VkBackend::Impl::ensureEdgeFlagged(const core::Mesh& mesh, bool flat, bool indexedPath, MeshGpu& gpu, const PrimitiveList& list,
+Status VkBackend::Impl::ensureEdgeFlagged(const core::Mesh& mesh, const SplitRules& rules, MeshGpu& gpu, const PrimitiveList& list,
                                           const EdgeFlagGeometry*& out) {
-    const auto key = std::make_pair(flat, indexedPath);
+    const std::string key = splitKey(rules);
     if (auto it = gpu.edgeFlagged.find(key); it != gpu.edgeFlagged.end()) { out = &it->second; return {}; }
     const std::size_t corners = list.indices.size();
     std::vector<glm::vec4> positions(corners), colors(corners, glm::vec4(1.0f));
@@ -933,7 +951,7 @@ Status VkBackend::Impl::pipeline(const PipelineKey& key, VkPipeline& out) {
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vert[key.variant];
+    stages[0].module = key.clipViewport ? vertClip[key.variant % shaders::kFFClipVariantCount] : vert[key.variant];
     stages[0].pName = "main";
     stages[0].pSpecializationInfo = &vSpec;
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -1071,6 +1089,51 @@ static unsigned variantFor(const core::FFUniforms& u, const core::Draw& d) {
     return v;
 }
 
+static bool isLineMode(core::Prim m) { return m == core::Prim::Lines || m == core::Prim::LineStrip || m == core::Prim::LineLoop; }
+
+// A vertex's clip position as ff.vert computes gl_Position (MUL + 3 MAD by columns, unfused).
+static glm::vec4 clipPosition(const core::FFUniforms& u, const glm::vec4& v) {
+    glm::vec4 t = u.mvp[0] * v.x;
+    t = v.y * u.mvp[1] + t;
+    t = v.z * u.mvp[2] + t;
+    t = v.w * u.mvp[3] + t;
+    return t;
+}
+
+// The draw module's clip mask (no guard band): x > w, x + w < 0, the same for y and z.
+static bool outsideClipVolume(const glm::vec4& t) {
+    return t.x > t.w || t.x + t.w < 0.0f || t.y > t.w || t.y + t.w < 0.0f || t.z > t.w || t.z + t.w < 0.0f;
+}
+
+static bool anyOutsideClipVolume(const core::Mesh& mesh, const core::FFUniforms& u) {
+    for (std::size_t k = 0; k < mesh.vertexCount(); k++)
+        if (outsideClipVolume(clipPosition(u, mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]]))) return true;
+    return false;
+}
+
+// Which chunks of a GL_QUADS / GL_QUAD_STRIP draw llvmpipe's draw module sends down its pipeline
+// path (draw_pt_fetch_shade_pipeline_llvm.c): all of them with an unfilled polygon mode; else a
+// chunk whose vertices include one outside the clip volume (the vertex shader's clip mask: x > w,
+// x + w < 0, the same for y and z; no guard band). Only the non-indexed path is told apart: an
+// indexed draw splits quads along v1-v3 on both paths. The clip positions are computed the way
+// ff.vert computes gl_Position (MUL + 3 MAD by columns, unfused), so the test agrees with GL's.
+static std::vector<bool> pipelineChunks(const core::Mesh& mesh, const core::FFUniforms& u, bool indexedPath, bool unfilled) {
+    const std::size_t n = mesh.vertexCount();
+    const bool strip = mesh.mode == core::Prim::QuadStrip;
+    const std::size_t quads = strip ? (n >= 4 ? (n - 2) / 2 : 0) : n / 4;
+    const std::size_t perChunk = strip ? kStripQuadsPerChunk : kQuadsPerChunk;
+    std::vector<bool> chunks((quads + perChunk - 1) / perChunk, unfilled);
+    if (unfilled || indexedPath) return chunks;
+    auto outside = [&](std::size_t k) { return outsideClipVolume(clipPosition(u, mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]])); };
+    for (std::size_t c = 0; c < chunks.size(); c++) {
+        // the chunk's vertices: quads c*perChunk .. ; a strip's chunks share their two edge vertices
+        const std::size_t first = strip ? c * perChunk * 2 : c * perChunk * 4;
+        const std::size_t last = std::min(n, strip ? first + perChunk * 2 + 2 : first + perChunk * 4);
+        for (std::size_t k = first; k < last && !chunks[c]; k++) chunks[c] = outside(k);
+    }
+    return chunks;
+}
+
 // ---------------------------------------------------------------------------------------------
 Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     // Check what cannot be drawn, before touching anything.
@@ -1117,6 +1180,9 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         VkDescriptorSet textureSet;
         float biasUnits, biasFactor;
         const char* pass;
+        uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
+        bool wideViewport;              // recorded under `viewport` instead of the frame's
+        VkViewport viewport;
     };
     std::vector<Recorded> recs;
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
@@ -1129,48 +1195,116 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         // immediate-mode path as a plain vertex stream, and non-indexed meshes use glDrawArrays.
         const bool indexedPath = !d.mesh->indices.empty() && d.submission != core::Submission::Immediate &&
                                  d.submission != core::Submission::ArrayElement;
+        const core::Prim mode = d.mesh->mode;
+        const bool polygonMesh = mode != core::Prim::Points && mode != core::Prim::Lines && mode != core::Prim::LineStrip &&
+                                 mode != core::Prim::LineLoop;
+        const bool unfilled = polygonMesh && (st.polygonFront != core::PolygonMode::Fill || st.polygonBack != core::PolygonMode::Fill);
+        // Different front and back modes: GL rasterises the primitives in order, each in its
+        // facing's mode; one pipeline has one mode, so each primitive is recorded on its own.
+        const bool perPrimitive = polygonMesh && st.polygonFront != st.polygonBack;
+        core::FFUniforms u = core::ffUniforms(frame, d);
+        // Wide GL points reach past a viewport smaller than the target (GL's viewport does not
+        // scissor; a point is clipped by its centre only). lavapipe cuts every primitive at the
+        // Vulkan viewport (llvmpipe's setup clips to it whenever point_size_per_vertex is set, as
+        // lavapipe always sets it), so such draws get a viewport covering viewport and target,
+        // and ff.vert places the point square through it (rasterViewport).
+        bool wideViewport = false, clipViewport = false;
+        VkViewport drawViewport{};
+        {
+            const core::Viewport v = frame.effectiveViewport();
+            const bool covers = v.x <= 0 && v.y <= 0 && v.x + v.width >= frame.width && v.y + v.height >= frame.height;
+            const bool wideLines = isLineMode(mode) && st.lineWidth > 1.0f;
+            if (wideLines && !covers) {
+                // 2^k times GL's viewport around the same centre (k >= 1 per axis, the least that
+                // covers the target): scaling clip x, y by 2^-k is exact, so are the window coordinates.
+                const float hw = float(v.width) * 0.5f, hh = float(v.height) * 0.5f;
+                const float cx = float(v.x) + hw, cy = float(v.y) + hh;
+                float sx = 2.0f, sy = 2.0f;
+                while (sx < 65536.0f && (cx - sx * hw > 0.0f || cx + sx * hw < float(frame.width))) sx *= 2.0f;
+                while (sy < 65536.0f && (cy - sy * hh > 0.0f || cy + sy * hh < float(frame.height))) sy *= 2.0f;
+                const VkViewport w{cx - sx * hw, cy - sy * hh, 2.0f * sx * hw, 2.0f * sy * hh, float(frame.depthNear), float(frame.depthFar)};
+                if (w.width <= maxViewport[0] && w.height <= maxViewport[1] && w.x >= viewportBounds[0] && w.y >= viewportBounds[0] &&
+                    w.x + w.width <= viewportBounds[1] && w.y + w.height <= viewportBounds[1]) {
+                    drawViewport = w;
+                    u.rasterViewport = glm::vec4(cx, cy, sx * hw, sy * hh);
+                    wideViewport = clipViewport = true;
+                }
+            } else if (isLineMode(mode) && anyOutsideClipVolume(*d.mesh, u)) {
+                // A line that GL clips: lavapipe would clip it against its guard band (different
+                // endpoints, other pixels); clip distances at GL's view volume give GL's endpoints.
+                clipViewport = true;
+            } else if (mode == core::Prim::Points && core::ffLegacyPointSize(st.pointSize) > 1 && !covers) {
+                const int x0 = std::min(v.x, 0), y0 = std::min(v.y, 0);
+                const int x1 = std::max(v.x + v.width, frame.width), y1 = std::max(v.y + v.height, frame.height);
+                drawViewport = {float(x0), float(y0), float(x1 - x0), float(y1 - y0), float(frame.depthNear), float(frame.depthFar)};
+                const float hw = float(x1 - x0) * 0.5f, hh = float(y1 - y0) * 0.5f;
+                u.rasterViewport = glm::vec4(float(x0) + hw, float(y0) + hh, hw, hh);
+                wideViewport = true;
+            }
+        }
+        SplitRules rules;
+        // llvmpipe's glDrawArrays quad split looks at whether the fragment shader has a constant
+        // (flat) input, not at glShadeModel: Mesa's fixed-function fragment program reads no colour
+        // with GL_REPLACE, nor with lighting off and no colour array (it takes the current colour
+        // as a constant), so those flat draws split like smooth ones.
+        const bool readsColour = !(d.texture && d.texEnv == core::TexEnv::Replace) && (st.lighting || !d.mesh->colors.empty());
+        rules.flat = flat && readsColour;
+        rules.indexedPath = indexedPath;
+        rules.asList = perPrimitive;
+        if (mode == core::Prim::Quads || mode == core::Prim::QuadStrip) rules.pipelineChunks = pipelineChunks(*d.mesh, u, indexedPath, unfilled);
         MeshGpu* gpu = nullptr;
         const std::pair<Buffer, PrimitiveList>* list = nullptr;
-        LOCKSTEP_TRY(ensureMesh(*d.mesh, flat, indexedPath, gpu, list));
+        LOCKSTEP_TRY(ensureMesh(*d.mesh, rules, gpu, list));
         VkDescriptorSet texSet = VK_NULL_HANDLE;
         LOCKSTEP_TRY(textureSet(&d, texSet));
-        const core::FFUniforms u = core::ffUniforms(frame, d);
         const uint32_t offset = uint32_t(uniformStride * i);
         std::memcpy(static_cast<char*>(uniforms.mapped) + offset, &u, sizeof(u));
 
         const Topology topo = list->second.topology;
         const bool points = isPointTopology(topo), lines = isLineTopology(topo), polygons = !points && !lines;
-        struct Pass { core::PolygonMode mode; core::CullMode cull; const char* name; };
+        struct Pass { core::PolygonMode mode; core::CullMode cull; const char* name; VkPipeline pipeline; const EdgeFlagGeometry* edges; bool bias; };
         std::vector<Pass> passes;
         if (!polygons || st.polygonFront == st.polygonBack) {
-            passes.push_back({polygons ? st.polygonFront : core::PolygonMode::Fill, st.cull, ""});
+            passes.push_back({polygons ? st.polygonFront : core::PolygonMode::Fill, st.cull, "", VK_NULL_HANDLE, nullptr, false});
         } else {
             const bool frontCulled = st.cull == core::CullMode::Front || st.cull == core::CullMode::FrontAndBack;
             const bool backCulled = st.cull == core::CullMode::Back || st.cull == core::CullMode::FrontAndBack;
-            if (!frontCulled) passes.push_back({st.polygonFront, core::CullMode::Back, " (front faces)"});
-            if (!backCulled) passes.push_back({st.polygonBack, core::CullMode::Front, " (back faces)"});
+            if (!frontCulled) passes.push_back({st.polygonFront, core::CullMode::Back, " (front faces)", VK_NULL_HANDLE, nullptr, false});
+            if (!backCulled) passes.push_back({st.polygonBack, core::CullMode::Front, " (back faces)", VK_NULL_HANDLE, nullptr, false});
         }
-        for (const Pass& pass : passes) {
+        for (Pass& pass : passes) {
             const bool pointRaster = points || (polygons && pass.mode == core::PolygonMode::Point);
             const bool lineRaster = lines || (polygons && pass.mode == core::PolygonMode::Line);
-            // GL offsets polygons only, by the mode they are rasterised in.
-            const bool bias = polygons && ((pass.mode == core::PolygonMode::Fill && st.polygonOffsetFill) ||
-                                           (pass.mode == core::PolygonMode::Line && st.polygonOffsetLine) ||
-                                           (pass.mode == core::PolygonMode::Point && st.polygonOffsetPoint));
+            // GL offsets polygons only, by the mode they are rasterised in. But llvmpipe (Mesa 22.3)
+            // offsets every filled triangle of a draw that does not need the draw module's pipeline
+            // once any of the three enables is on: st/mesa hands it offset_units/scale whenever
+            // one is, and its triangle setup applies them without looking at offset_tri.
+            const bool anyOffset = st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint;
+            pass.bias = polygons && ((pass.mode == core::PolygonMode::Fill && (unfilled ? st.polygonOffsetFill : anyOffset)) ||
+                                     (pass.mode == core::PolygonMode::Line && st.polygonOffsetLine) ||
+                                     (pass.mode == core::PolygonMode::Point && st.polygonOffsetPoint));
             // GL's edge flags: the diagonals of split quads and polygons are not drawn in GL_LINE and
             // GL_POINT modes (see ff.frag).
-            const EdgeFlagGeometry* edges = nullptr;
             if (polygons && pass.mode != core::PolygonMode::Fill && !list->second.internalEdges.empty())
-                LOCKSTEP_TRY(ensureEdgeFlagged(*d.mesh, flat, indexedPath, *gpu, list->second, edges));
+                LOCKSTEP_TRY(ensureEdgeFlagged(*d.mesh, rules, *gpu, list->second, pass.edges));
             PipelineKey key{topo, pass.cull, st.frontFace, st.depthTest, st.depthMask, st.depthFunc, st.blend, st.blendSrc, st.blendDst,
-                            pass.mode, lineRaster ? st.lineWidth : 1.0f, bias, variantFor(u, d) | (edges ? shaders::kFFVariantEdgeFlags : 0u),
+                            pass.mode, lineRaster ? st.lineWidth : 1.0f, pass.bias, variantFor(u, d) | (pass.edges ? shaders::kFFVariantEdgeFlags : 0u),
                             specFor(u, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? core::ffLegacyPointSize(st.pointSize) : 0, polygons)};
-            if (edges) key.spec[kSpecEdgePass] = pass.mode == core::PolygonMode::Line ? 1 : 2;
+            if (pass.edges) key.spec[kSpecEdgePass] = pass.mode == core::PolygonMode::Line ? 1 : 2;
+            key.clipViewport = clipViewport;
             if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
             if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
-            VkPipeline p = VK_NULL_HANDLE;
-            LOCKSTEP_TRY(pipeline(key, p));
-            recs.push_back({i, p, gpu, list, edges, offset, texSet, bias ? st.polygonOffsetUnits : 0.0f, bias ? st.polygonOffsetFactor : 0.0f, pass.name});
+            LOCKSTEP_TRY(pipeline(key, pass.pipeline));
+        }
+        auto record = [&](const Pass& pass, uint32_t first, uint32_t count) {
+            recs.push_back({i, pass.pipeline, gpu, list, pass.edges, offset, texSet, pass.bias ? st.polygonOffsetUnits : 0.0f,
+                            pass.bias ? st.polygonOffsetFactor : 0.0f, pass.name, first, count, wideViewport, drawViewport});
+        };
+        if (perPrimitive && passes.size() > 1) {
+            for (uint32_t t = 0; t + 3 <= uint32_t(list->second.indices.size()); t += 3)
+                for (const Pass& pass : passes) record(pass, t, 3);
+        } else {
+            for (const Pass& pass : passes) record(pass, 0, UINT32_MAX);
         }
     }
 
@@ -1241,9 +1375,21 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
             vkCmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
         }
         log("vkCmdBindIndexBuffer(UINT32)");
-        const uint32_t count = r.edges ? r.edges->count : uint32_t(r.list->second.indices.size());
-        vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
-        log("vkCmdDrawIndexed(" + std::to_string(count) + ", 1, 0, 0, 0)");
+        const uint32_t all = r.edges ? r.edges->count : uint32_t(r.list->second.indices.size());
+        const uint32_t count = r.count == UINT32_MAX ? all : r.count;
+        if (r.wideViewport) {
+            vkCmdSetViewport(cmd, 0, 1, &r.viewport);
+            std::ostringstream os;
+            os << "vkCmdSetViewport(" << r.viewport.x << ", " << r.viewport.y << ", " << r.viewport.width << ", " << r.viewport.height
+               << ", ...) (wide points: GL does not cut them at its viewport)";
+            log(os.str());
+        }
+        vkCmdDrawIndexed(cmd, count, 1, r.first, 0, 0);
+        log("vkCmdDrawIndexed(" + std::to_string(count) + ", 1, " + std::to_string(r.first) + ", 0, 0)");
+        if (r.wideViewport) {
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            log("vkCmdSetViewport(frame viewport)");
+        }
     }
     vkCmdEndRenderPass(cmd);
     log("vkCmdEndRenderPass()");

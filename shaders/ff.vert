@@ -71,7 +71,17 @@ layout(constant_id = 21) const bool kTexMatrix = false;    // texture matrix not
 layout(constant_id = 22) const int kPointSize = 0;         // > 0: legacy GL point of this integer size
 layout(constant_id = 23) const bool kPolygonPoints = false; // the points are glPolygonMode(GL_POINT) vertices
 
+#ifdef FF_CLIP_VIEWPORT
+// Wide lines reach past GL's viewport (GL clips the segment, then draws its full width, and does
+// not scissor), while lavapipe cuts every primitive at the Vulkan viewport. backend_vk records them
+// under a Vulkan viewport 2^k times GL's around the same centre (rasterViewport), so x and y are
+// scaled by 2^-k here, which is exact, and the window coordinates come out bit for bit the same;
+// the segment is clipped at GL's view volume by four clip distances equal to the draw module's
+// plane distances (w - x, w + x, w - y, w + y), so the clipped endpoints are the same too.
+out gl_PerVertex { vec4 gl_Position; float gl_PointSize; float gl_ClipDistance[4]; };
+#else
 out gl_PerVertex { vec4 gl_Position; float gl_PointSize; };
+#endif
 
 // DP3 / DP4 as NIR lowers Mesa's exact fdot: products from the last component down, summed in that order.
 float dp3(vec3 a, vec3 b) {
@@ -140,10 +150,11 @@ vec4 shade(const int i, const int side, const bool hasAtt, const float att, cons
 void light(const int i, const int kind, const vec3 n, const vec4 eye, inout vec4 dots, inout vec4 col0, inout vec4 bfc0) {
     const bool positional = (kind & kPositional) != 0;
     precise vec3 VP;
-    precise float dist = 0.0;
+    precise float dist = 0.0, dd = 0.0;
     if (positional) {
         VP = u.lights[i].position.xyz - eye.xyz;   // SUB
-        dist = inversesqrt(dp3(VP, VP));           // DP3, RSQ
+        dd = dp3(VP, VP);                          // DP3
+        dist = inversesqrt(dd);                    // RSQ
         VP = VP * dist;                            // MUL
     } else {
         VP = u.lights[i].position.xyz;
@@ -160,7 +171,11 @@ void light(const int i, const int kind, const vec3 n, const vec4 eye, inout vec4
         hasAtt = true;
     }
     if ((kind & kAttenuated) != 0 && positional) {
-        precise float dy = 1.0 / dist;             // RCP dist.yz
+        // RCP dist.yz of the RSQ above: Mesa's program is not exact NIR, so nir_opt_algebraic's
+        // inexact rule frcp(frsq(a)) -> fsqrt(a) rewrites it (gallivm does not lower fsqrt), and
+        // llvmpipe computes the distance as sqrt(VP.VP). `precise` blocks that rule here, so the
+        // shader writes the sqrt itself (1 LSB at rare pixels of attenuated lights otherwise).
+        precise float dy = sqrt(dd);
         precise float dx = dist * dy;              // MUL dist.xz, dist.y
         precise float dz = dy * dy;
         precise float d = dp3(u.lights[i].attenuation.xyz, vec3(dx, dy, dz));  // DP3
@@ -207,7 +222,11 @@ vec4 legacyPoint(vec4 clip) {
     else if ((n & 1) != 0) p0 = (fx >> 8) - (n - 1) / 2;
     else p0 = ((fx + 128) >> 8) - n / 2;
     vec2 centre = vec2(p0) + 0.5 * float(n);                  // edges on pixel boundaries, centres inside
-    precise vec2 back = (centre - u.viewport.xy) / u.viewport.zw * clip.w;
+    // Back to clip space through the Vulkan viewport of the draw: GL does not cut a wide point at
+    // the edge of its viewport, lavapipe cuts every primitive at the Vulkan one, so backend_vk
+    // records wide points under a viewport that covers the target (rasterViewport) and the square
+    // lands on the same pixels.
+    precise vec2 back = (centre - u.rasterViewport.xy) / u.rasterViewport.zw * clip.w;
     return vec4(back, clip.zw);
 }
 
@@ -249,6 +268,13 @@ void main() {
         gl_Position = pos;
         gl_PointSize = 1.0;
     }
+#ifdef FF_CLIP_VIEWPORT
+    gl_ClipDistance[0] = pos.w - pos.x;
+    gl_ClipDistance[1] = pos.x + pos.w;
+    gl_ClipDistance[2] = pos.w - pos.y;
+    gl_ClipDistance[3] = pos.y + pos.w;
+    gl_Position = vec4(pos.xy * (u.viewport.zw / u.rasterViewport.zw), pos.zw);
+#endif
 #ifdef FF_EDGE_FLAGS
     vCorner = inCorner;
     vInternal = inInternal;
