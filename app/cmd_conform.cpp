@@ -11,6 +11,9 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <cerrno>
+#include <cstring>
+#include <sys/stat.h>
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -155,6 +158,12 @@ struct Planned {
 };
 
 core::Status findCases(const std::vector<std::string>& paths, std::vector<std::string>& files) {
+    for (const std::string& p : paths) {  // what core's finder would call "no such file or folder"
+        struct stat l {}, st {};
+        if (::lstat(p.c_str(), &l) != 0) continue;
+        if (::stat(p.c_str(), &st) != 0) return core::Status::error(p + ": cannot be followed (" + std::strerror(errno) + ")");
+        if (!S_ISDIR(st.st_mode) && !S_ISREG(st.st_mode)) return core::Status::error(p + ": not a case file or folder (a pipe, socket or device is not read)");
+    }
     try {
         LOCKSTEP_TRY(core::io::findCaseFiles(paths, files));
     } catch (const std::exception& e) {  // e.g. a symlink loop under a case folder
@@ -330,6 +339,8 @@ int runConform(ConformArgs a) {
     std::vector<Planned> mine;
     for (std::size_t k = 0; k < all.size(); k++)
         if (int(k % std::size_t(shard.count)) == shard.index) mine.push_back(all[k]);
+    if (mine.empty())
+        std::fprintf(stderr, "lockstep conform: shard %d of %d has no cases (the selection has %zu): nothing to run\n", shard.index, shard.count, all.size());
     if (a.list) {
         for (const Planned& p : mine) std::printf("%s\t%s%s\n", p.name.c_str(), p.file.c_str(), p.problem.empty() ? "" : "\t(not run)");
         return kOk;
@@ -450,7 +461,7 @@ void addConform(CLI::App& app, int& result) {
     cmd->add_flag("--bisect", a->bisect, "on a failure, find the first draw whose buffers differ and show its state");
     cmd->add_option("--expect-renderer", a->expectRenderer, "fail (exit 3) unless the GL renderer string contains this");
     cmd->add_option("--expect-mesa", a->expectMesa, "fail (exit 3) unless the GL driver is this Mesa version");
-    cmd->add_option("--history", a->history, "earlier results.json files, oldest first: the report shows what changed");
+    cmd->add_option("--history", a->history, "an earlier results.json (repeat the option for several, oldest first): the report shows what changed")->allow_extra_args(false);
     cmd->add_option("--suite", a->suite, "run every run of this suite file (docs/conformance.md)");
     cmd->add_option("--suite-out", a->suiteOut, "folder for the suite's results (one subfolder per run)")->capture_default_str();
     cmd->add_flag("--quiet", a->quiet, "no progress bar or summary");

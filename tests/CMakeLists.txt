@@ -76,3 +76,8 @@ set_tests_properties(deploy PROPERTIES ENVIRONMENT "${_env}")
 # The malformed-input corpus (tests/malformed/generate.py): each input's exact exit code and stderr.
 add_test(NAME malformed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/malformed)
 set_tests_properties(malformed PROPERTIES ENVIRONMENT "${_env}")
+# The conformance runner's pure parts (statuses, retries, baselines, shards, JSON errors): CPU only.
+add_executable(lockstep_conform_unit_tests test_conform_unit.cpp ${PROJECT_SOURCE_DIR}/app/baseline.cpp ${PROJECT_SOURCE_DIR}/app/conform_json.cpp
+  ${PROJECT_SOURCE_DIR}/app/conform_shard.cpp ${PROJECT_SOURCE_DIR}/app/report.cpp)
+target_link_libraries(lockstep_conform_unit_tests PRIVATE lockstep_core nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(lockstep_conform_unit_tests DISCOVERY_TIMEOUT 60)

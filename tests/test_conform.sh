@@ -67,6 +67,8 @@ check results_fifo 2 "fifo.json: not a regular file" -- report --merge "$out/fif
 check results_folder 2 "empty: is a folder" -- report --merge "$out/empty" --out "$out/x"
 loop=$out/loop; mkdir -p "$loop"; cp "$cases/buffers/cull_none.json" "$loop/"; ln -s b.json "$loop/a.json"; ln -s a.json "$loop/b.json"
 check symlink_loop 2 "loop.*symbolic links.*loop/(a|b)\.json" -- conform "$loop"
+check case_fifo 2 "fifo.json: not a case file or folder" -- conform "$out/fifo.json"
+check case_symlink_loop 2 "loop/a.json: cannot be followed \(Too many levels of symbolic links\)" -- conform "$loop/a.json"
 check suite_fifo 2 "fifo.json: not a regular file" -- conform --suite "$out/fifo.json"
 
 # --- every status: Pass, Fail, ExpectedFail, UnexpectedPass, Flake, Skip, Crash, Timeout ---
@@ -123,6 +125,8 @@ assert c["status"] == "Crash" and "the baseline expects Fail, got Crash" in c["m
 # expectations.json "known-failure" entries act as a baseline Fail.
 echo '[{"case": "buffers/cull_none", "status": "known-failure", "measured": "m", "why": "a known defect"}]' > "$out/known.json"
 LOCKSTEP_CONFORM_TEST_HOOK="fail:buffers/cull_none" "$bin" conform --expectations "$out/known.json" --results "$out/known-fail.json" "$cases" >"$out/known-fail.log" 2>&1
+LOCKSTEP_CONFORM_TEST_HOOK="fail:buffers/cull_none" "$bin" conform --expectations "$out/known.json" --update-baseline "$out/known-baseline.json" "$cases" >"$out/known-update.log" 2>&1
+py known_failure_not_copied 'assert r[0]["configurations"][-1]["expected"] == [], r[0]' "$out/known-baseline.json"
 "$bin" conform --expectations "$out/known.json" --results "$out/known-pass.json" "$cases" >"$out/known-pass.log" 2>&1
 py known_failure_entries 'assert st[0]["buffers/cull_none"]["status"] == "ExpectedFail" and "a known defect" in st[0]["buffers/cull_none"]["message"]
 assert st[1]["buffers/cull_none"]["status"] == "UnexpectedPass", st[1]["buffers/cull_none"]["status"]' "$out/known-fail.json" "$out/known-pass.json"
@@ -145,6 +149,12 @@ ls "$out/interrupted" | grep -q tmp && bad interrupt_no_temp_files || ok interru
 check merge_interrupted 1 "incomplete: SIGINT .* was interrupted \(1 cases did not run\)" -- report --merge "$out/interrupted/results.json" --out "$out/merged-interrupted"
 grep -q "INTERRUPTED" "$out/merged-interrupted/index.html" && ok merge_keeps_interrupted || bad merge_keeps_interrupted
 cmp -s "$out/kept.json" "$out/updated.json" && grep -q "update-baseline: not written" "$out/interrupt.log" && ok interrupt_keeps_baseline || bad interrupt_keeps_baseline "$out/interrupt.log"
+
+LOCKSTEP_CONFORM_TEST_HOOK="hang:buffers/clear_yellow" timeout 120 "$bin" conform --timeout 100 --results "$out/term.json" "$cases" >"$out/term.log" 2>&1 &
+pid=$!
+sleep 4; kill -TERM $pid; wait $pid; code=$?
+[ "$code" -eq 143 ] && python3 -c 'import json,sys; e=json.load(open(sys.argv[1]))["environment"]; assert e["interruptedBy"] == "SIGTERM"' "$out/term.json" &&
+  ok interrupt_sigterm || bad "interrupt_sigterm: exit $code" "$out/term.log"
 
 # --- shards: 1-based GitLab, 0-based Kubernetes and an explicit I/N give the same partition ---
 for i in 0 1 2; do
