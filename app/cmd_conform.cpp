@@ -155,14 +155,17 @@ Json machine() {
 struct Planned {
     std::string file, name, section, description, text;
     std::string problem;  // malformed or duplicate: reported as Crash, not run
+    std::string readerError;  // the case reader's own message (file, key path, reason), for lint
 };
 
 core::Status findCases(const std::vector<std::string>& paths, std::vector<std::string>& files) {
     for (const std::string& p : paths) {  // what core's finder would call "no such file or folder"
         struct stat l {}, st {};
         if (::lstat(p.c_str(), &l) != 0) continue;
-        if (::stat(p.c_str(), &st) != 0) return core::Status::error(p + ": cannot be followed (" + std::strerror(errno) + ")");
-        if (!S_ISDIR(st.st_mode) && !S_ISREG(st.st_mode)) return core::Status::error(p + ": not a case file or folder (a pipe, socket or device is not read)");
+        if (::stat(p.c_str(), &st) != 0)  // the readers' wording (core/io): a loop is named as one
+            return core::Status::error(p + (errno == ELOOP ? ": symbolic link loop (" : ": cannot be followed (") + std::strerror(errno) + ")");
+        if (S_ISFIFO(st.st_mode)) return core::Status::error(p + ": is a named pipe (FIFO), not a regular file");
+        if (!S_ISDIR(st.st_mode) && !S_ISREG(st.st_mode)) return core::Status::error(p + ": not a case file or folder (a socket or device is not read)");
     }
     try {
         LOCKSTEP_TRY(core::io::findCaseFiles(paths, files));
@@ -189,6 +192,7 @@ std::vector<Planned> plan(const std::vector<std::string>& files) {
         try { s = core::io::loadCase(f, c); } catch (const std::exception& e) { s = core::Status::error(f + ": " + e.what()); }
         if (!s) {
             p.problem = "the case file cannot be read: " + s.message();
+            p.readerError = s.message();
             p.name += " (unreadable)";
         } else {
             p.name = c.name;
@@ -477,7 +481,7 @@ void addConform(CLI::App& app, int& result) {
         if (core::Status s = findCases(*lintPaths, files); !s) { result = usage("lint", s.message()); return; }
         int bad = 0;
         for (const Planned& p : plan(files))
-            if (!p.problem.empty()) { std::fprintf(stderr, "%s\n", p.problem.c_str()); bad++; }
+            if (!p.problem.empty()) { std::fprintf(stderr, "%s\n", (p.readerError.empty() ? p.problem : p.readerError).c_str()); bad++; }
         std::printf("%zu case files, %d with errors\n", files.size(), bad);
         result = bad ? kBadInput : kOk;
     });

@@ -242,8 +242,27 @@ Outcome runCase(const core::io::Case& c, const std::vector<core::io::Expectation
     r.depthPixelsDiffering = cmp.depthPixelsDiffering;
     r.depthPixelsFailing = cmp.depthPixelsFailing;
     std::string why;
-    if (!cmp.colorPass) why += "colour beyond tolerance; ";
-    if (!cmp.depthPass) why += "depth beyond tolerance; ";
+    if (!cmp.colorPass) {
+        why += "colour beyond tolerance";
+        if (cmp.worstX >= 0) {  // the worst pixel, so nobody has to decode the PNGs to find it
+            const std::uint8_t *g = gi.pixel(cmp.worstX, cmp.worstY), *v = vi.pixel(cmp.worstX, cmp.worstY);
+            char buf[160];
+            std::snprintf(buf, sizeof buf, " (worst pixel (%d, %d) from the top: GL %d,%d,%d,%d, VK %d,%d,%d,%d)", cmp.worstX, cmp.worstY, g[0], g[1], g[2],
+                          g[3], v[0], v[1], v[2], v[3]);
+            why += buf;
+        }
+        why += "; ";
+    }
+    if (!cmp.depthPass) {
+        why += "depth beyond tolerance";
+        if (cmp.worstDepthX >= 0) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, " (worst depth (%d, %d) from the top: GL %.9g, VK %.9g)", cmp.worstDepthX, cmp.worstDepthY,
+                          double(gi.depthAt(cmp.worstDepthX, cmp.worstDepthY)), double(vi.depthAt(cmp.worstDepthX, cmp.worstDepthY)));
+            why += buf;
+        }
+        why += "; ";
+    }
     if (vk.validationMessageCount() != before)
         why += std::to_string(vk.validationMessageCount() - before) + " validation messages (first: " + vk.validationMessages()[before] + "); ";
     for (const auto& p : c.pixelProbes) {

@@ -36,7 +36,7 @@ for f in clear_yellow cull_back depth_func_less cull_none; do cp "$src/tests/cas
 # --- empty and missing selections: never a green run ---
 mkdir -p "$out/empty"
 check empty_folder 2 "no case files .* found in .*empty" -- conform "$out/empty"
-check missing_folder 2 "no such file or folder" -- conform "$out/nowhere"
+check missing_folder 2 "nowhere: file not found" -- conform "$out/nowhere"
 
 # --- a malformed case and a duplicate name are reported; the rest still runs; the report is written ---
 mal=$out/malformed; mkdir -p "$mal/buffers"; cp "$cases"/buffers/*.json "$mal/buffers/"
@@ -66,9 +66,9 @@ check expectations_fifo 2 "fifo.json: not a regular file" -- conform --expectati
 check results_fifo 2 "fifo.json: not a regular file" -- report --merge "$out/fifo.json" --out "$out/x"
 check results_folder 2 "empty: is a folder" -- report --merge "$out/empty" --out "$out/x"
 loop=$out/loop; mkdir -p "$loop"; cp "$cases/buffers/cull_none.json" "$loop/"; ln -s b.json "$loop/a.json"; ln -s a.json "$loop/b.json"
-check symlink_loop 2 "loop.*symbolic links.*loop/(a|b)\.json" -- conform "$loop"
-check case_fifo 2 "fifo.json: not a case file or folder" -- conform "$out/fifo.json"
-check case_symlink_loop 2 "loop/a.json: cannot be followed \(Too many levels of symbolic links\)" -- conform "$loop/a.json"
+check symlink_loop 2 "loop/(a|b)\.json: symbolic link loop" -- conform "$loop"
+check case_fifo 2 "fifo.json: is a named pipe \(FIFO\), not a regular file" -- conform "$out/fifo.json"
+check case_symlink_loop 2 "loop/a.json: symbolic link loop \(Too many levels of symbolic links\)" -- conform "$loop/a.json"
 check suite_fifo 2 "fifo.json: not a regular file" -- conform --suite "$out/fifo.json"
 
 # --- every status: Pass, Fail, ExpectedFail, UnexpectedPass, Flake, Skip, Crash, Timeout ---
