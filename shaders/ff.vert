@@ -2,8 +2,9 @@
 // shaders/ff.vert — Mesa's fixed-function vertex program (ffvertex_prog.c) replayed instruction by
 // instruction: every MAD is a separate multiply and add, every DP3/DP4 the multiplies and adds NIR
 // lowers it to, RSQ is inversesqrt(), RCP is 1/x, so the NIR that lavapipe compiles matches the NIR
-// llvmpipe compiles from Mesa's program, op for op. Mesa's program reaches llvmpipe as *exact* NIR
-// (nothing fused); SPIR-V arithmetic is contractible, and lavapipe fuses a*b+c into an FMA (also
+// llvmpipe compiles from Mesa's program, op for op. Mesa's program reaches llvmpipe with nothing
+// fused (prog_to_nir does not mark it exact, so NIR's inexact rewrites do apply to it, and the one
+// that matters, frcp(frsq(a)) -> fsqrt(a), is written out by hand below); SPIR-V arithmetic is contractible, and lavapipe fuses a*b+c into an FMA (also
 // inside dot()), which moves a result by an ulp and, now and then, a colour by one LSB. Hence
 // `precise` on every value (glslang then decorates each multiply and add NoContraction, which NIR
 // keeps exact) and no dot(): glslang leaves OpDot undecorated, and an inexact fdot gets fused.
