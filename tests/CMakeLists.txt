@@ -28,7 +28,7 @@ gtest_discover_tests(lockstep_parity_tests TEST_PREFIX "egl." DISCOVERY_TIMEOUT 
 add_executable(lockstep_sweep_tests test_model_sweep.cpp ${PROJECT_SOURCE_DIR}/app/diagnose.cpp)
 target_link_libraries(lockstep_sweep_tests PRIVATE lockstep_core lockstep_gl lockstep_vk GTest::gtest_main)
 gtest_discover_tests(lockstep_sweep_tests TEST_PREFIX "sweep." DISCOVERY_TIMEOUT 120
-  PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=osmesa;${_env}" LABELS sweep)
+  PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=osmesa;${_env}")
 
 # The command line as a user meets it: exit codes and messages.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/cli)

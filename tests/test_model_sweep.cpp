@@ -1,7 +1,7 @@
 // Every model, all the time: each of the 25 built-in models at 44 moments spread over its loop
 // (and past it) off any regular grid, plus each control at its minimum and at its maximum, at the
 // default 512x512, held to exact agreement of colour and depth. Runs in its own process
-// (ctest label "sweep") on the OSMesa GL driver, one test per model.
+// (ctest entries sweep.*) on the OSMesa GL driver, one test per model.
 #include <cmath>
 #include <filesystem>
 
