@@ -89,6 +89,21 @@ struct Outcome {
     core::Image gl, vk;
 };
 
+// Fresh GL and Vulkan backends; the error names the one that failed.
+int makePair(backend_gl::GlDriver driver, Pair& p) {
+    p.vk.reset();
+    p.gl.reset();
+    if (core::Status s = backend_gl::createGlBackend(driver, p.gl); !s) {
+        std::fprintf(stderr, "lockstep fuzz: GL backend: %s\n", s.message().c_str());
+        return kFailure;
+    }
+    if (core::Status s = backend_vk::createVkBackend({}, p.vk); !s) {
+        std::fprintf(stderr, "lockstep fuzz: Vulkan backend: %s\n", s.message().c_str());
+        return kFailure;
+    }
+    return kOk;
+}
+
 Outcome runCase(Pair& p, const Json& doc) {
     Outcome o;
     const std::string name = doc.value("name", std::string("fuzz"));
@@ -160,14 +175,7 @@ int runJob(const FuzzArgs& a, int job, int jobs, Tally& t) {
         return kBadInput;
     }
     Pair p;
-    if (core::Status s = backend_gl::createGlBackend(driver, p.gl); !s) {
-        std::fprintf(stderr, "lockstep fuzz: GL backend: %s\n", s.message().c_str());
-        return kFailure;
-    }
-    if (core::Status s = backend_vk::createVkBackend({}, p.vk); !s) {
-        std::fprintf(stderr, "lockstep fuzz: Vulkan backend: %s\n", s.message().c_str());
-        return kFailure;
-    }
+    if (const int rc = makePair(driver, p); rc != kOk) return rc;
     const auto start = Clock::now();
     const double budget = a.count ? 1e18 : (a.seconds > 0 ? a.seconds : 60.0);
     auto lastProgress = start;
@@ -179,16 +187,7 @@ int runJob(const FuzzArgs& a, int job, int jobs, Tally& t) {
         // the life of the backend: start fresh ones now and then so a long run stays flat in memory.
         if (++sinceFresh > kFramesPerBackend) {
             sinceFresh = 1;
-            p.vk.reset();
-            p.gl.reset();
-            if (core::Status s = backend_gl::createGlBackend(driver, p.gl); !s) {
-                std::fprintf(stderr, "lockstep fuzz: GL backend: %s\n", s.message().c_str());
-                return kFailure;
-            }
-            if (core::Status s = backend_vk::createVkBackend({}, p.vk); !s) {
-                std::fprintf(stderr, "lockstep fuzz: Vulkan backend: %s\n", s.message().c_str());
-                return kFailure;
-            }
+            if (const int rc = makePair(driver, p); rc != kOk) return rc;
         }
         core::fuzz::Generated g = core::fuzz::generateCase(a.seed, i, a.modelShare);
         const Outcome o = runCase(p, g.doc);
@@ -291,8 +290,7 @@ int shrinkOne(const FuzzArgs& a) {
     backend_gl::GlDriver driver;
     if (!backend_gl::parseGlDriver(a.glDriver, driver)) return kBadInput;
     Pair p;
-    if (core::Status s = backend_gl::createGlBackend(driver, p.gl); !s) { std::fprintf(stderr, "lockstep fuzz: GL: %s\n", s.message().c_str()); return kFailure; }
-    if (core::Status s = backend_vk::createVkBackend({}, p.vk); !s) { std::fprintf(stderr, "lockstep fuzz: Vulkan: %s\n", s.message().c_str()); return kFailure; }
+    if (const int rc = makePair(driver, p); rc != kOk) return rc;
     doc.erase("compare");
     const Outcome o = runCase(p, doc);
     if (o.kind == Outcome::Agree) { std::printf("shrink %s: the backends agree exactly; nothing to shrink\n", a.shrinkFile.c_str()); return kOk; }
