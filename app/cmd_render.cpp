@@ -74,7 +74,7 @@ std::string listing(const core::Trace& t) {
     for (std::size_t i = 0; i < t.calls.size(); i++) {
         char num[32];
         std::snprintf(num, sizeof num, "%5zu  ", i + 1);
-        out += num + t.calls[i] + "\n";
+        out += num + t.calls[i].text + "\n";
     }
     return out;
 }

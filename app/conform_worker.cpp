@@ -147,8 +147,8 @@ Rendered renderBoth(const core::Frame& f, backend_gl::GlBackend& gl, backend_vk:
 // The calls of `with` that are not in its common prefix and suffix with `without`: what one more
 // draw added to a frame's call sequence (at most 300 lines).
 std::vector<std::string> addedCalls(const core::Trace& without, const core::Trace& with) {
-    const auto& a = without.calls;
-    const auto& b = with.calls;
+    const std::vector<std::string> a = without.lines();
+    const std::vector<std::string> b = with.lines();
     std::size_t p = 0;
     while (p < a.size() && p < b.size() && a[p] == b[p]) p++;
     std::size_t s = 0;
