@@ -15,6 +15,7 @@ void addAgreement(CLI::App& app, int& result);
 void addExport(CLI::App& app, int& result);
 void addContactSheet(CLI::App& app, int& result);
 void addFuzz(CLI::App& app, int& result);
+void addDigest(CLI::App& app, int& result);  // hashes of every render, for byte-identical checks
 void addView(CLI::App& app, int& result);  // only with LOCKSTEP_VIEWER
 void addInfo(CLI::App& app, int& result);
 void addAnim(CLI::App& app, int& result);

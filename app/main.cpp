@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     lockstep::app::addExport(app, result);
     lockstep::app::addContactSheet(app, result);
     lockstep::app::addFuzz(app, result);
+    lockstep::app::addDigest(app, result);
     lockstep::app::addInfo(app, result);
     lockstep::app::addAnim(app, result);
 #ifdef LOCKSTEP_VIEWER
