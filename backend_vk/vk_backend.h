@@ -6,7 +6,10 @@
 // VK_EXT_depth_clip_control negativeOneToOne for GL clip-space z; VK_EXT_provoking_vertex LAST;
 // VK_EXT_line_rasterization Bresenham lines. Textures: one R8G8B8A8_UNORM image per Texture::id, a
 // sampler per filter/wrap combination. The shaders are specialised per fixed-function state key
-// (pipeline cache key = render state + ff.vert/ff.frag specialisation constants, see vk_backend.cpp).
+// (pipeline cache key = render state + ff.vert/ff.frag specialisation constants, see vk_pipeline.h).
+// Files: vk_context (instance, device), vk_api (the dispatch table and trace point), vk_resources
+// (buffers, images, staging, command buffers), vk_pipeline (pipelines), vk_backend (the frame);
+// what to draw is planned API-neutrally by core/ff/plan.h.
 // Nothing throws; every failure is a Status.
 #pragma once
 #include <cstddef>
@@ -23,6 +26,7 @@ namespace lockstep::backend_vk {
 struct VkOptions {
     bool validation = false;  // enable VK_LAYER_KHRONOS_validation + a debug messenger
     std::string deviceHint;   // substring of VkPhysicalDeviceProperties::deviceName; "" prefers llvmpipe
+    core::Trace* trace = nullptr;  // when set, the set-up's calls are traced too (phase Setup)
 };
 
 class VkBackend : public core::Backend {
@@ -39,8 +43,10 @@ public:
     // submits, waits, converts into `out` (as glReadPixels follows GL's glFinish).
     core::Status readback(core::Image& out) override;
 
-    // When set, every vkCmd* / vkQueue* call made by draw() and readback() is appended as a line.
-    void setTrace(core::Trace* trace) { trace_ = trace; }
+    // When set, every Vulkan call the backend makes (through backend_vk/vk_api) is appended, with
+    // its result and created handle, grouped by scene node (Trace::beginNode per draw); calls that
+    // create what is cached across frames (pipelines, buffers, images) are in phase Setup.
+    void setTrace(core::Trace* trace);
 
     // Validation-layer messages (severity >= warning, or any validation-type message) since creation.
     std::size_t validationMessageCount() const;
@@ -52,7 +58,6 @@ private:
     friend core::Status createVkBackend(const VkOptions&, std::unique_ptr<VkBackend>&);
     VkBackend();
     std::unique_ptr<Impl> impl_;
-    core::Trace* trace_ = nullptr;
 };
 
 core::Status createVkBackend(const VkOptions& options, std::unique_ptr<VkBackend>& out);

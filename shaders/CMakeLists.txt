@@ -28,10 +28,10 @@ foreach(src ${LOCKSTEP_SHADERS})
     set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}.h)
     add_custom_command(
       OUTPUT ${out}
-      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 ${defines} --vn ${name}
+      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR} ${defines} --vn ${name}
               --depfile ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
               -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
-      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${CMAKE_CURRENT_SOURCE_DIR}/ff_common.glsl
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${CMAKE_CURRENT_SOURCE_DIR}/ff_common.glsl ${PROJECT_SOURCE_DIR}/core/ff/shader_interface.h
       DEPFILE ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
       COMMENT "glslangValidator ${src} (variant ${variant})"
       VERBATIM)
@@ -59,10 +59,10 @@ foreach(variant RANGE 7)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}.h)
   add_custom_command(
     OUTPUT ${out}
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 ${defines} --vn ${name}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR} ${defines} --vn ${name}
             --depfile ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
             -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/ff.vert
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ff.vert ${CMAKE_CURRENT_SOURCE_DIR}/ff_common.glsl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ff.vert ${CMAKE_CURRENT_SOURCE_DIR}/ff_common.glsl ${PROJECT_SOURCE_DIR}/core/ff/shader_interface.h
     DEPFILE ${CMAKE_CURRENT_BINARY_DIR}/${name}.d
     COMMENT "glslangValidator ff.vert (clip-viewport variant ${variant})"
     VERBATIM)

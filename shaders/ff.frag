@@ -35,13 +35,13 @@ layout(set = 1, binding = 0) uniform sampler2D tex0;
 // GL_POINT pass.
 layout(location = 3) in vec3 vCorner;
 layout(location = 4) flat in uint vInternal;
-layout(constant_id = 33) const int kEdgePass = 0;
+layout(constant_id = FF_SPEC_EDGE_PASS) const int kEdgePass = 0;
 #endif
 layout(location = 0) out vec4 outColor;
 
-layout(constant_id = 30) const bool kCurrentColor = false;  // lighting off, no colour array: Mesa reads glColor directly
-layout(constant_id = 31) const int kAlphaFunc = -1;     // -1: no alpha test, else core::CompareFunc
-layout(constant_id = 32) const int kTexEnv = 0;         // FF_TEXTURED: 0 GL_MODULATE, 1 GL_REPLACE, 2 GL_DECAL
+layout(constant_id = FF_SPEC_CURRENT_COLOR) const bool kCurrentColor = false;  // lighting off, no colour array: Mesa reads glColor directly
+layout(constant_id = FF_SPEC_ALPHA_FUNC) const int kAlphaFunc = -1;     // -1: no alpha test, else core::CompareFunc
+layout(constant_id = FF_SPEC_TEX_ENV) const int kTexEnv = 0;         // FF_TEXTURED: 0 GL_MODULATE, 1 GL_REPLACE, 2 GL_DECAL
 
 bool alphaPasses(int a, int ref, int func) {  // core::CompareFunc order
     switch (func) {

@@ -8,7 +8,7 @@
 // inside dot()), which moves a result by an ulp and, now and then, a colour by one LSB. Hence
 // `precise` on every value (glslang then decorates each multiply and add NoContraction, which NIR
 // keeps exact) and no dot(): glslang leaves OpDot undecorated, and an inexact fdot gets fused.
-// The constants come precomputed from core/ff_lighting.cpp.
+// The constants come precomputed from core/ff/lighting.cpp.
 //
 // Like Mesa, which generates one program per fixed-function state key (ffvertex_prog.c
 // make_state_key), every piece of state the key holds is a specialisation constant here: lighting,
@@ -49,28 +49,28 @@ layout(location = 4) flat out uint vInternal;
 
 // 0: Mesa's transposed form (MUL + 3 MAD by columns, used when the driver does not ask for DP4);
 // 1: four DP4 with the rows; 2: GLSL's matrix * vector.
-layout(constant_id = 0) const int kPositionForm = 0;
+layout(constant_id = FF_SPEC_POSITION_FORM) const int kPositionForm = 0;
 // The state key (backend_vk fills it from FFUniforms: flags.x bits, flags.y, lights[i].kind.x).
-layout(constant_id = 2) const bool kLit = false;          // GL_LIGHTING
-layout(constant_id = 3) const int kNumLights = 0;         // enabled lights, compacted
-layout(constant_id = 4) const int kKind0 = 0;             // FFLight::kind.x of light slot 0 ..
-layout(constant_id = 5) const int kKind1 = 0;
-layout(constant_id = 6) const int kKind2 = 0;
-layout(constant_id = 7) const int kKind3 = 0;
-layout(constant_id = 8) const int kKind4 = 0;
-layout(constant_id = 9) const int kKind5 = 0;
-layout(constant_id = 10) const int kKind6 = 0;
-layout(constant_id = 11) const int kKind7 = 0;            // .. slot 7
-layout(constant_id = 12) const bool kEye = false;          // _NeedEyeCoords
-layout(constant_id = 13) const bool kTwo = false;          // two-sided lighting
-layout(constant_id = 14) const bool kLocal = false;        // local viewer
-layout(constant_id = 15) const bool kNorm = false;         // GL_NORMALIZE
-layout(constant_id = 16) const bool kResc = false;         // normal scale (Mesa's rescale branch)
-layout(constant_id = 17) const bool kShinZero = false;     // material_shininess_is_zero
-layout(constant_id = 18) const bool kVertColor = false;    // lighting off: per-vertex colours
-layout(constant_id = 21) const bool kTexMatrix = false;    // texture matrix not identity (Mesa's texmat_enabled)
-layout(constant_id = 22) const int kPointSize = 0;         // > 0: legacy GL point of this integer size
-layout(constant_id = 23) const bool kPolygonPoints = false; // the points are glPolygonMode(GL_POINT) vertices
+layout(constant_id = FF_SPEC_LIT) const bool kLit = false;          // GL_LIGHTING
+layout(constant_id = FF_SPEC_NUM_LIGHTS) const int kNumLights = 0;         // enabled lights, compacted
+layout(constant_id = FF_SPEC_KIND0 + 0) const int kKind0 = 0;             // FFLight::kind.x of light slot 0 ..
+layout(constant_id = FF_SPEC_KIND0 + 1) const int kKind1 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 2) const int kKind2 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 3) const int kKind3 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 4) const int kKind4 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 5) const int kKind5 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 6) const int kKind6 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 7) const int kKind7 = 0;            // .. slot 7
+layout(constant_id = FF_SPEC_EYE) const bool kEye = false;          // _NeedEyeCoords
+layout(constant_id = FF_SPEC_TWO_SIDE) const bool kTwo = false;          // two-sided lighting
+layout(constant_id = FF_SPEC_LOCAL_VIEWER) const bool kLocal = false;        // local viewer
+layout(constant_id = FF_SPEC_NORMALIZE) const bool kNorm = false;         // GL_NORMALIZE
+layout(constant_id = FF_SPEC_RESCALE) const bool kResc = false;         // normal scale (Mesa's rescale branch)
+layout(constant_id = FF_SPEC_SHININESS_ZERO) const bool kShinZero = false;     // material_shininess_is_zero
+layout(constant_id = FF_SPEC_VERTEX_COLOR) const bool kVertColor = false;    // lighting off: per-vertex colours
+layout(constant_id = FF_SPEC_TEX_MATRIX) const bool kTexMatrix = false;    // texture matrix not identity (Mesa's texmat_enabled)
+layout(constant_id = FF_SPEC_POINT_SIZE) const int kPointSize = 0;         // > 0: legacy GL point of this integer size
+layout(constant_id = FF_SPEC_POLYGON_POINTS) const bool kPolygonPoints = false; // the points are glPolygonMode(GL_POINT) vertices
 
 #ifdef FF_CLIP_VIEWPORT
 // Wide lines reach past GL's viewport (GL clips the segment, then draws its full width, and does

@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/ff/shader_interface.h"
+
 namespace lockstep::shaders {
 
 struct SpirvBlob {
@@ -12,19 +14,20 @@ struct SpirvBlob {
 };
 
 // Interface variants of both stages (which varyings exist), OR-ed together.
+// (values: core/ff/shader_interface.h, shared with the GLSL)
 enum FFVariant : unsigned {
-    kFFVariantFlat = 1u,      // FF_FLAT: the colours are flat varyings
-    kFFVariantTwoSide = 2u,   // FF_TWO_SIDE: a back colour, picked by gl_FrontFacing
-    kFFVariantTextured = 4u,  // FF_TEXTURED: texture coordinate + sampler (set 1)
-    kFFVariantEdgeFlags = 8u, // FF_EDGE_FLAGS: corner coordinate + internal-edge mask (GL_LINE/GL_POINT on split polygons)
+    kFFVariantFlat = FF_VARIANT_FLAT,
+    kFFVariantTwoSide = FF_VARIANT_TWO_SIDE,
+    kFFVariantTextured = FF_VARIANT_TEXTURED,
+    kFFVariantEdgeFlags = FF_VARIANT_EDGE_FLAGS,
 };
-constexpr unsigned kFFVariantCount = 16;
+constexpr unsigned kFFVariantCount = FF_VARIANT_COUNT;
 
 SpirvBlob ffVertSpirv(unsigned variant);  // ff.vert: Mesa's fixed-function vertex program (ffvertex_prog.c)
 SpirvBlob ffFragSpirv(unsigned variant);
 // ff.vert with FF_CLIP_VIEWPORT for variants 0..7 (no edge flags): wide lines drawn under a
 // Vulkan viewport wider than GL's by a power of two, clipped at GL's viewport by gl_ClipDistance.
-constexpr unsigned kFFClipVariantCount = 8;
+constexpr unsigned kFFClipVariantCount = FF_CLIP_VARIANT_COUNT;
 SpirvBlob ffVertClipSpirv(unsigned variant);  // ff.frag: colour select, texture environment, 8-bit alpha test
 
 }  // namespace lockstep::shaders

@@ -264,7 +264,7 @@ void Tutor::draw(ViewState& st, const core::Frame& frame, const TutorInfo& info,
             const core::EyeLight e = core::eyeLight(l);
             ImGui::Text("light %d eye-space position (%.2f, %.2f, %.2f, %.0f)", i, e.position.x, e.position.y, e.position.z, e.position.w);
         }
-        ImGui::TextWrapped("light x material products precomputed on the CPU (core/ff_lighting, as Mesa's program constants)");
+        ImGui::TextWrapped("light x material products precomputed on the CPU (core/ff/lighting, as Mesa's program constants)");
         ImGui::TextWrapped("pipeline key: cull %s, front face %s, %s shading%s, blend %s, depth test %s, depth writes %s", gl(d.state.cull),
                            d.state.frontFace == core::FrontFace::CCW ? "GL_CCW -> VK_FRONT_FACE_CLOCKWISE" : "GL_CW -> VK_FRONT_FACE_COUNTER_CLOCKWISE",
                            d.state.shadeModel == core::ShadeModel::Flat ? "flat" : "smooth",

@@ -51,7 +51,7 @@ std::string base64(const std::vector<std::uint8_t>& in) {
 bool nativeMode(Prim p) { return p != Prim::Quads && p != Prim::QuadStrip && p != Prim::Polygon; }
 
 // GL_QUADS / GL_QUAD_STRIP / GL_POLYGON as the triangles the Vulkan backend draws for them
-// (backend_vk/vk_topology.cpp: Mesa's llvmpipe order, depending on indexing and shading).
+// (core/ff/primitives.cpp: Mesa's llvmpipe order, depending on indexing and shading).
 std::vector<std::uint32_t> triangulate(const Mesh& mesh, bool flat, bool indexedPath) {
     const std::size_t n = mesh.vertexCount();
     auto s = [&](std::size_t i) { return mesh.indices.empty() ? std::uint32_t(i) : mesh.indices[i]; };

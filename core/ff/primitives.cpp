@@ -1,14 +1,14 @@
-// backend_vk/vk_topology.cpp — see vk_topology.h.
-#include "backend_vk/vk_topology.h"
+// core/ff/primitives.cpp — see primitives.h.
+#include "core/ff/primitives.h"
 
-namespace lockstep::backend_vk {
+namespace lockstep::core::ff {
 
 bool isLineTopology(Topology t) { return t == Topology::LineList || t == Topology::LineStrip; }
 bool isPointTopology(Topology t) { return t == Topology::PointList; }
 
-PrimitiveList convertPrimitives(const core::Mesh& mesh, const SplitRules& rules) {
+PrimitiveList convertPrimitives(const Mesh& mesh, const SplitRules& rules) {
     const bool flat = rules.flat, indexedPath = rules.indexedPath;
-    using core::Prim;
+    
     std::vector<std::uint32_t> s;  // the vertex sequence GL sees
     const std::size_t n = mesh.vertexCount();
     s.reserve(n);
@@ -96,4 +96,4 @@ PrimitiveList convertPrimitives(const core::Mesh& mesh, const SplitRules& rules)
     return out;
 }
 
-}  // namespace lockstep::backend_vk
+}  // namespace lockstep::core::ff

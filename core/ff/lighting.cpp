@@ -1,9 +1,9 @@
-// core/ff_lighting.cpp — Mesa's fixed-function lighting constants, computed in float in Mesa's order.
+// core/ff/lighting.cpp — Mesa's fixed-function lighting constants, computed in float in Mesa's order.
 // References (read, not copied): Mesa 22 src/mesa/main/light.c (compute_light_positions,
 // update_modelview_scale, _mesa_update_tnl_spaces), src/mesa/program/prog_statevars.c
 // (STATE_LIGHTPROD, STATE_LIGHTMODEL_SCENECOLOR, STATE_LIGHT_*), src/mesa/math/m_matrix.c
 // (matrix flags, analyse_from_scratch) and src/mesa/main/ffvertex_prog.c (state key).
-#include "core/ff_lighting.h"
+#include "core/ff/lighting.h"
 
 #include <algorithm>
 #include <cmath>

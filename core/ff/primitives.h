@@ -1,4 +1,4 @@
-// backend_vk/vk_topology.h — GL primitive modes as Vulkan topologies + index lists (CPU only).
+// core/ff/primitives.h — GL primitive modes as the topologies both APIs share + index lists (llvmpipe's decomposition).
 //
 // GL modes Vulkan has natively (points, lines, strips, triangles, fans) keep their topology, so that
 // lavapipe decomposes them with the same gallium code llvmpipe uses. The others are rewritten as
@@ -17,7 +17,7 @@
 
 #include "core/mesh.h"
 
-namespace lockstep::backend_vk {
+namespace lockstep::core::ff {
 
 enum class Topology { PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan };
 
@@ -47,9 +47,9 @@ struct SplitRules {
 constexpr std::size_t kQuadsPerChunk = 1024;       // draw_pt_vsplit: 4096 vertices of GL_QUADS per segment
 constexpr std::size_t kStripQuadsPerChunk = 2047;  // 4096 vertices of a quad strip (segments share 2)
 
-PrimitiveList convertPrimitives(const core::Mesh& mesh, const SplitRules& rules);
+PrimitiveList convertPrimitives(const Mesh& mesh, const SplitRules& rules);
 // The old entry point: no chunk on the pipeline path, native strips and fans.
-inline PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool indexedPath) {
+inline PrimitiveList convertPrimitives(const Mesh& mesh, bool flat, bool indexedPath) {
     SplitRules r;
     r.flat = flat;
     r.indexedPath = indexedPath;
@@ -59,4 +59,4 @@ inline PrimitiveList convertPrimitives(const core::Mesh& mesh, bool flat, bool i
 bool isLineTopology(Topology t);
 bool isPointTopology(Topology t);
 
-}  // namespace lockstep::backend_vk
+}  // namespace lockstep::core::ff

@@ -2,10 +2,10 @@
 // splits them, with GL's edge flags for the split diagonals.
 #include <gtest/gtest.h>
 
-#include "backend_vk/vk_topology.h"
+#include "core/ff/primitives.h"
 
-using lockstep::backend_vk::convertPrimitives;
-using lockstep::backend_vk::Topology;
+using lockstep::core::ff::convertPrimitives;
+using lockstep::core::ff::Topology;
 using lockstep::core::Mesh;
 using lockstep::core::Prim;
 

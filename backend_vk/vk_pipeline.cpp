@@ -1,0 +1,314 @@
+// backend_vk/vk_pipeline.cpp — see vk_pipeline.h.
+#include "backend_vk/vk_pipeline.h"
+
+#include <glm/glm.hpp>
+
+#include "backend_vk/vk_util.h"
+
+namespace lockstep::backend_vk {
+
+using core::Status;
+using core::ff::Topology;
+
+namespace {
+
+using SamplerKey = std::tuple<core::Texture::Filter, core::Texture::Filter, core::Texture::Wrap, core::Texture::Wrap>;
+
+VkPolygonMode vkPolygonMode(core::PolygonMode m) {
+    switch (m) {
+    case core::PolygonMode::Fill: return VK_POLYGON_MODE_FILL;
+    case core::PolygonMode::Line: return VK_POLYGON_MODE_LINE;
+    case core::PolygonMode::Point: return VK_POLYGON_MODE_POINT;
+    }
+    return VK_POLYGON_MODE_FILL;
+}
+
+VkCompareOp compareOp(core::CompareFunc f) {
+    switch (f) {
+    case core::CompareFunc::Never: return VK_COMPARE_OP_NEVER;
+    case core::CompareFunc::Less: return VK_COMPARE_OP_LESS;
+    case core::CompareFunc::Equal: return VK_COMPARE_OP_EQUAL;
+    case core::CompareFunc::LessEqual: return VK_COMPARE_OP_LESS_OR_EQUAL;
+    case core::CompareFunc::Greater: return VK_COMPARE_OP_GREATER;
+    case core::CompareFunc::NotEqual: return VK_COMPARE_OP_NOT_EQUAL;
+    case core::CompareFunc::GreaterEqual: return VK_COMPARE_OP_GREATER_OR_EQUAL;
+    case core::CompareFunc::Always: return VK_COMPARE_OP_ALWAYS;
+    }
+    return VK_COMPARE_OP_ALWAYS;
+}
+
+VkBlendFactor blendFactor(core::BlendFactor f) {
+    switch (f) {
+    case core::BlendFactor::Zero: return VK_BLEND_FACTOR_ZERO;
+    case core::BlendFactor::One: return VK_BLEND_FACTOR_ONE;
+    case core::BlendFactor::SrcAlpha: return VK_BLEND_FACTOR_SRC_ALPHA;
+    case core::BlendFactor::OneMinusSrcAlpha: return VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    case core::BlendFactor::DstAlpha: return VK_BLEND_FACTOR_DST_ALPHA;
+    case core::BlendFactor::OneMinusDstAlpha: return VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA;
+    case core::BlendFactor::SrcColor: return VK_BLEND_FACTOR_SRC_COLOR;
+    case core::BlendFactor::OneMinusSrcColor: return VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR;
+    case core::BlendFactor::DstColor: return VK_BLEND_FACTOR_DST_COLOR;
+    case core::BlendFactor::OneMinusDstColor: return VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR;
+    }
+    return VK_BLEND_FACTOR_ONE;
+}
+
+VkPrimitiveTopology vkTopology(Topology t) {
+    switch (t) {
+    case Topology::PointList: return VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+    case Topology::LineList: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    case Topology::LineStrip: return VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
+    case Topology::TriangleList: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    case Topology::TriangleStrip: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+    case Topology::TriangleFan: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN;
+    }
+    return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+}
+
+VkCullModeFlags cullMode(core::CullMode c) {
+    switch (c) {
+    case core::CullMode::None: return VK_CULL_MODE_NONE;
+    case core::CullMode::Front: return VK_CULL_MODE_FRONT_BIT;
+    case core::CullMode::Back: return VK_CULL_MODE_BACK_BIT;
+    case core::CullMode::FrontAndBack: return VK_CULL_MODE_FRONT_AND_BACK;
+    }
+    return VK_CULL_MODE_NONE;
+}
+
+}  // namespace
+
+PipelineKey pipelineKey(const core::ff::DrawPlan& plan, const core::ff::RasterPass& pass, const core::Draw& d, Topology topology) {
+    const core::RenderState& st = d.state;
+    PipelineKey key{topology, pass.cull, st.frontFace, st.depthTest, st.depthMask, st.depthFunc, st.blend, st.blendSrc, st.blendDst,
+                    pass.mode, pass.lineWidth, pass.depthBias, pass.variant, pass.key};
+    key.clipViewport = plan.clipViewport;
+    if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
+    if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
+    return key;
+}
+
+Status VkPipelines::create(Vk& vk, const VkContext& ctx) {
+    vk_ = &vk;
+    ctx_ = &ctx;
+    LOCKSTEP_TRY(createRenderPass());
+    LOCKSTEP_TRY(createLayouts());
+    return createModules();
+}
+
+// Clear colour + depth, store both, end in transfer-source layout (for the readback copies).
+Status VkPipelines::createRenderPass() {
+    Vk& vk = *vk_;
+    VkAttachmentDescription att[2]{};
+    att[0].format = kColorFormat;
+    att[0].samples = VK_SAMPLE_COUNT_1_BIT;
+    att[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    att[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    att[0].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    att[1] = att[0];
+    att[1].format = kDepthFormat;
+    att[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription sub{};
+    sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    sub.colorAttachmentCount = 1;
+    sub.pColorAttachments = &colorRef;
+    sub.pDepthStencilAttachment = &depthRef;
+    VkSubpassDependency deps[2]{};
+    deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+    deps[0].dstSubpass = 0;
+    deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+    deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT;
+    deps[1].srcSubpass = 0;
+    deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+    deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    VkRenderPassCreateInfo rpi{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    rpi.attachmentCount = 2;
+    rpi.pAttachments = att;
+    rpi.subpassCount = 1;
+    rpi.pSubpasses = &sub;
+    rpi.dependencyCount = 2;
+    rpi.pDependencies = deps;
+    VK_TRY(vk.CreateRenderPass(ctx_->device, &rpi, nullptr, &renderPass));
+    return {};
+}
+
+// Set 0: one dynamic uniform buffer (FFUniforms per draw); set 1: the texture (a combined image
+// sampler per texture and sampler).
+Status VkPipelines::createLayouts() {
+    Vk& vk = *vk_;
+    const VkDevice device = ctx_->device;
+    VkDescriptorSetLayoutBinding bind{};
+    bind.binding = 0;
+    bind.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    bind.descriptorCount = 1;
+    bind.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    VkDescriptorSetLayoutCreateInfo dsl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    dsl.bindingCount = 1;
+    dsl.pBindings = &bind;
+    VK_TRY(vk.CreateDescriptorSetLayout(device, &dsl, nullptr, &setLayout));
+    VkDescriptorSetLayoutBinding texBind{};
+    texBind.binding = 0;
+    texBind.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    texBind.descriptorCount = 1;
+    texBind.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+    dsl.pBindings = &texBind;
+    VK_TRY(vk.CreateDescriptorSetLayout(device, &dsl, nullptr, &textureSetLayout));
+    const VkDescriptorSetLayout setLayouts[2] = {setLayout, textureSetLayout};
+    VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    pli.setLayoutCount = 2;
+    pli.pSetLayouts = setLayouts;
+    VK_TRY(vk.CreatePipelineLayout(device, &pli, nullptr, &layout));
+    return {};
+}
+
+// Every interface variant of ff.vert and ff.frag, and the FF_CLIP_VIEWPORT ones of ff.vert.
+Status VkPipelines::createModules() {
+    Vk& vk = *vk_;
+    auto module = [&](shaders::SpirvBlob blob, VkShaderModule& out) -> Status {
+        VkShaderModuleCreateInfo smi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        smi.codeSize = blob.bytes();
+        smi.pCode = blob.words;
+        VK_TRY(vk.CreateShaderModule(ctx_->device, &smi, nullptr, &out));
+        return {};
+    };
+    for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) {
+        LOCKSTEP_TRY(module(shaders::ffVertSpirv(v), vert_[v]));
+        LOCKSTEP_TRY(module(shaders::ffFragSpirv(v), frag_[v]));
+    }
+    for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v), vertClip_[v]));
+    return {};
+}
+
+void VkPipelines::destroy() {
+    if (!vk_ || !ctx_->device) return;
+    Vk& vk = *vk_;
+    const VkDevice device = ctx_->device;
+    for (auto& [key, p] : pipelines_) vk.DestroyPipeline(device, p, nullptr);
+    pipelines_.clear();
+    for (VkShaderModule m : vert_) if (m) vk.DestroyShaderModule(device, m, nullptr);
+    for (VkShaderModule m : frag_) if (m) vk.DestroyShaderModule(device, m, nullptr);
+    for (VkShaderModule m : vertClip_) if (m) vk.DestroyShaderModule(device, m, nullptr);
+    if (layout) vk.DestroyPipelineLayout(device, layout, nullptr);
+    if (textureSetLayout) vk.DestroyDescriptorSetLayout(device, textureSetLayout, nullptr);
+    if (setLayout) vk.DestroyDescriptorSetLayout(device, setLayout, nullptr);
+    if (renderPass) vk.DestroyRenderPass(device, renderPass, nullptr);
+    layout = VK_NULL_HANDLE; textureSetLayout = setLayout = VK_NULL_HANDLE; renderPass = VK_NULL_HANDLE;
+}
+
+Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
+    Vk& vk = *vk_;
+    auto it = pipelines_.find(key);
+    if (it != pipelines_.end()) { out = it->second; return {}; }
+    // --- 9. graphics pipeline for one render-state key (created lazily, cached): fixed state plus
+    //        the shaders' specialisation constants (Mesa's fixed-function program key) ---
+    using namespace core::ff;
+    VkSpecializationMapEntry vEntries[kSpecVertexCount], fEntries[kSpecCount - kSpecVertexCount];
+    for (int i = 0; i < kSpecVertexCount; ++i) vEntries[i] = {kSpecIds[i], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
+    for (int i = kSpecVertexCount; i < kSpecCount; ++i)
+        fEntries[i - kSpecVertexCount] = {kSpecIds[i], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
+    VkSpecializationInfo vSpec{uint32_t(kSpecVertexCount), vEntries, sizeof(FFKey), key.spec.data()};
+    VkSpecializationInfo fSpec{uint32_t(kSpecCount - kSpecVertexCount), fEntries, sizeof(FFKey), key.spec.data()};
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = key.clipViewport ? vertClip_[key.variant % shaders::kFFClipVariantCount] : vert_[key.variant];
+    stages[0].pName = "main";
+    stages[0].pSpecializationInfo = &vSpec;
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = frag_[key.variant];
+    stages[1].pName = "main";
+    stages[1].pSpecializationInfo = &fSpec;
+
+    VkVertexInputBindingDescription bindings[6] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {2, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {3, sizeof(glm::vec2), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {4, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                   {5, sizeof(uint32_t), VK_VERTEX_INPUT_RATE_VERTEX}};
+    VkVertexInputAttributeDescription attrs[6] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+                                                  {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                                  {2, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+                                                  {3, 3, VK_FORMAT_R32G32_SFLOAT, 0},
+                                                  {4, 4, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                                  {5, 5, VK_FORMAT_R32_UINT, 0}};
+    const uint32_t inputs = (key.variant & shaders::kFFVariantEdgeFlags) ? 6 : 4;  // corner + internal mask
+    VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vin.vertexBindingDescriptionCount = inputs;
+    vin.pVertexBindingDescriptions = bindings;
+    vin.vertexAttributeDescriptionCount = inputs;
+    vin.pVertexAttributeDescriptions = attrs;
+    VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    ia.topology = vkTopology(key.topology);
+
+    VkPipelineViewportDepthClipControlCreateInfoEXT clip{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_DEPTH_CLIP_CONTROL_CREATE_INFO_EXT};
+    clip.negativeOneToOne = VK_TRUE;  // GL clip-space z in [-w, w]
+    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    vp.pNext = &clip;
+    vp.viewportCount = 1;
+    vp.scissorCount = 1;
+
+    VkPipelineRasterizationProvokingVertexStateCreateInfoEXT pv{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT};
+    pv.provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
+    VkPipelineRasterizationLineStateCreateInfoEXT line{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT};
+    line.lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT;
+    pv.pNext = &line;
+    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    rs.pNext = &pv;
+    rs.polygonMode = vkPolygonMode(key.polygonMode);
+    rs.cullMode = cullMode(key.cull);
+    // Positive viewport height keeps GL's window orientation in memory, which flips the apparent winding.
+    rs.frontFace = key.frontFace == core::FrontFace::CCW ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    rs.lineWidth = key.lineWidth;
+    rs.depthBiasEnable = key.depthBias ? VK_TRUE : VK_FALSE;  // factors: vkCmdSetDepthBias per draw
+
+    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    ds.depthTestEnable = key.depthTest ? VK_TRUE : VK_FALSE;
+    ds.depthWriteEnable = key.depthTest && key.depthMask ? VK_TRUE : VK_FALSE;  // GL writes no depth with the test off
+    ds.depthCompareOp = compareOp(key.depthFunc);
+    VkPipelineColorBlendAttachmentState cb{};
+    cb.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    cb.blendEnable = key.blend ? VK_TRUE : VK_FALSE;
+    cb.srcColorBlendFactor = cb.srcAlphaBlendFactor = blendFactor(key.src);
+    cb.dstColorBlendFactor = cb.dstAlphaBlendFactor = blendFactor(key.dst);
+    cb.colorBlendOp = cb.alphaBlendOp = VK_BLEND_OP_ADD;
+    VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    cbs.attachmentCount = 1;
+    cbs.pAttachments = &cb;
+    VkDynamicState dyn[3] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_DEPTH_BIAS};
+    VkPipelineDynamicStateCreateInfo dys{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dys.dynamicStateCount = key.depthBias ? 3 : 2;
+    dys.pDynamicStates = dyn;
+
+    VkGraphicsPipelineCreateInfo gpi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    gpi.stageCount = 2;
+    gpi.pStages = stages;
+    gpi.pVertexInputState = &vin;
+    gpi.pInputAssemblyState = &ia;
+    gpi.pViewportState = &vp;
+    gpi.pRasterizationState = &rs;
+    gpi.pMultisampleState = &ms;
+    gpi.pDepthStencilState = &ds;
+    gpi.pColorBlendState = &cbs;
+    gpi.pDynamicState = &dys;
+    gpi.layout = layout;
+    gpi.renderPass = renderPass;
+    gpi.subpass = 0;
+    VK_TRY(vk.CreateGraphicsPipelines(ctx_->device, VK_NULL_HANDLE, 1, &gpi, nullptr, &out));
+    pipelines_.emplace(key, out);
+    return {};
+}
+
+}  // namespace lockstep::backend_vk

@@ -1,0 +1,67 @@
+// backend_vk/vk_pipeline.h — the render pass, descriptor and pipeline layouts, shader modules, and
+// the graphics pipelines, one per fixed-function state key, created on first use and cached.
+//
+// A pipeline bakes what GL keeps as state: topology, polygon and cull mode, front face, depth test
+// and write, blend factors, line width, depth-bias enable, and Mesa's fixed-function program key as
+// specialisation constants (core::ff::FFKey, ids in core/ff/shader_interface.h). Every pipeline
+// uses provoking vertex LAST, Bresenham lines and depth clip control negativeOneToOne (GL's z).
+#pragma once
+#include <map>
+#include <tuple>
+
+#include <vulkan/vulkan.h>
+
+#include "backend_vk/vk_api.h"
+#include "backend_vk/vk_context.h"
+#include "core/ff/plan.h"
+#include "core/status.h"
+#include "shaders/shaders.h"
+
+namespace lockstep::backend_vk {
+
+struct PipelineKey {
+    core::ff::Topology topology;
+    core::CullMode cull;
+    core::FrontFace frontFace;
+    bool depthTest, depthMask;
+    core::CompareFunc depthFunc;
+    bool blend;
+    core::BlendFactor src, dst;
+    core::PolygonMode polygonMode;
+    float lineWidth;
+    bool depthBias;
+    unsigned variant;        // FF_VARIANT_* bits: which ff.vert / ff.frag modules
+    core::ff::FFKey spec;
+    bool clipViewport = false;  // ff.vert's FF_CLIP_VIEWPORT module (wide lines under a widened viewport)
+    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec, clipViewport); }
+    bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
+};
+
+// The key of one pass of a planned draw (state that does not matter is normalised: fewer pipelines).
+PipelineKey pipelineKey(const core::ff::DrawPlan& plan, const core::ff::RasterPass& pass, const core::Draw& d, core::ff::Topology topology);
+
+class VkPipelines {
+public:
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;         // set 0: the per-draw FFUniforms (dynamic offset)
+    VkDescriptorSetLayout textureSetLayout = VK_NULL_HANDLE;  // set 1: the combined image sampler
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+
+    core::Status create(Vk& vk, const VkContext& ctx);
+    void destroy();
+    // The cached pipeline of `key`, created when new.
+    core::Status get(const PipelineKey& key, VkPipeline& out);
+
+private:
+    core::Status createRenderPass();
+    core::Status createLayouts();
+    core::Status createModules();
+
+    Vk* vk_ = nullptr;
+    const VkContext* ctx_ = nullptr;
+    VkShaderModule vert_[shaders::kFFVariantCount] = {}, frag_[shaders::kFFVariantCount] = {};  // by variant bits
+    VkShaderModule vertClip_[shaders::kFFClipVariantCount] = {};                              // FF_CLIP_VIEWPORT
+    std::map<PipelineKey, VkPipeline> pipelines_;
+};
+
+}  // namespace lockstep::backend_vk

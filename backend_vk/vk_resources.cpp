@@ -1,0 +1,154 @@
+// backend_vk/vk_resources.cpp — see vk_resources.h.
+#include "backend_vk/vk_resources.h"
+
+#include <algorithm>
+#include <string>
+
+#include "backend_vk/vk_util.h"
+
+namespace lockstep::backend_vk {
+
+using core::Status;
+
+Status VkResources::create(Vk& vk, const VkContext& ctx) {
+    vk_ = &vk;
+    ctx_ = &ctx;
+    VkCommandPoolCreateInfo cpi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    cpi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    cpi.queueFamilyIndex = ctx.queueFamily;
+    VK_TRY(vk.CreateCommandPool(ctx.device, &cpi, nullptr, &pool_));
+    VkCommandBufferAllocateInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    cbi.commandPool = pool_;
+    cbi.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    cbi.commandBufferCount = 1;
+    VK_TRY(vk.AllocateCommandBuffers(ctx.device, &cbi, &frameCmd));
+    VK_TRY(vk.AllocateCommandBuffers(ctx.device, &cbi, &readCmd));
+    VK_TRY(vk.AllocateCommandBuffers(ctx.device, &cbi, &uploadCmd));
+    VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VK_TRY(vk.CreateFence(ctx.device, &fci, nullptr, &fence_));
+    return {};
+}
+
+void VkResources::destroy() {
+    if (!vk_ || !ctx_->device) return;
+    if (fence_) vk_->DestroyFence(ctx_->device, fence_, nullptr);
+    if (pool_) vk_->DestroyCommandPool(ctx_->device, pool_, nullptr);
+    fence_ = VK_NULL_HANDLE;
+    pool_ = VK_NULL_HANDLE;
+}
+
+Status VkResources::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Buffer& b, const char* what) {
+    destroyBuffer(b);
+    Vk& vk = *vk_;
+    const VkDevice device = ctx_->device;
+    VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    bi.size = std::max<VkDeviceSize>(size, 16);
+    bi.usage = usage;
+    bi.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VK_TRY(vk.CreateBuffer(device, &bi, nullptr, &b.buffer));
+    VkMemoryRequirements req;
+    vk.GetBufferMemoryRequirements(device, b.buffer, &req);
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = ctx_->memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (ai.memoryTypeIndex == UINT32_MAX) return Status::error(std::string("backend_vk: no host-visible coherent memory for ") + what);
+    VK_TRY(vk.AllocateMemory(device, &ai, nullptr, &b.memory));
+    VK_TRY(vk.BindBufferMemory(device, b.buffer, b.memory, 0));
+    VK_TRY(vk.MapMemory(device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+    b.size = bi.size;
+    return {};
+}
+
+void VkResources::destroyBuffer(Buffer& b) {
+    if (!vk_ || !ctx_->device) return;
+    if (b.buffer) vk_->DestroyBuffer(ctx_->device, b.buffer, nullptr);
+    if (b.memory) vk_->FreeMemory(ctx_->device, b.memory, nullptr);
+    b = Buffer{};
+}
+
+Status VkResources::createImage(int w, int h, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect, ImageGpu& out) {
+    Vk& vk = *vk_;
+    const VkDevice device = ctx_->device;
+    VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    ii.imageType = VK_IMAGE_TYPE_2D;
+    ii.format = format;
+    ii.extent = {uint32_t(w), uint32_t(h), 1};
+    ii.mipLevels = 1;  // GL side: no mipmaps
+    ii.arrayLayers = 1;
+    ii.samples = VK_SAMPLE_COUNT_1_BIT;
+    ii.tiling = VK_IMAGE_TILING_OPTIMAL;
+    ii.usage = usage;
+    ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VK_TRY(vk.CreateImage(device, &ii, nullptr, &out.image));
+    VkMemoryRequirements req;
+    vk.GetImageMemoryRequirements(device, out.image, &req);
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = ctx_->memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (ai.memoryTypeIndex == UINT32_MAX) ai.memoryTypeIndex = ctx_->memoryType(req.memoryTypeBits, 0);
+    VK_TRY(vk.AllocateMemory(device, &ai, nullptr, &out.memory));
+    VK_TRY(vk.BindImageMemory(device, out.image, out.memory, 0));
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = out.image;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = format;
+    vi.subresourceRange = {aspect, 0, 1, 0, 1};
+    VK_TRY(vk.CreateImageView(device, &vi, nullptr, &out.view));
+    return {};
+}
+
+void VkResources::destroyImage(ImageGpu& t) {
+    if (!vk_ || !ctx_->device) return;
+    if (t.view) vk_->DestroyImageView(ctx_->device, t.view, nullptr);
+    if (t.image) vk_->DestroyImage(ctx_->device, t.image, nullptr);
+    if (t.memory) vk_->FreeMemory(ctx_->device, t.memory, nullptr);
+    t = ImageGpu{};
+}
+
+Status VkResources::uploadTexture(int w, int h, const std::uint8_t* rgba, ImageGpu& out) {
+    Vk& vk = *vk_;
+    LOCKSTEP_TRY(createImage(w, h, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                             VK_IMAGE_ASPECT_COLOR_BIT, out));
+    Buffer staging;
+    LOCKSTEP_TRY(createBuffer(VkDeviceSize(w) * VkDeviceSize(h) * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, staging, "texture staging"));
+    std::memcpy(staging.mapped, rgba, std::size_t(w) * std::size_t(h) * 4);  // row 0 = t 0, as glTexImage2D
+    VK_TRY(vk.ResetCommandBuffer(uploadCmd, 0));
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_TRY(vk.BeginCommandBuffer(uploadCmd, &bi));
+    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    b.srcAccessMask = 0;
+    b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = out.image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vk.CmdPipelineBarrier(uploadCmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {uint32_t(w), uint32_t(h), 1};
+    vk.CmdCopyBufferToImage(uploadCmd, staging.buffer, out.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    vk.CmdPipelineBarrier(uploadCmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
+    VK_TRY(vk.EndCommandBuffer(uploadCmd));
+    LOCKSTEP_TRY(submitAndWait(uploadCmd));
+    destroyBuffer(staging);
+    return {};
+}
+
+Status VkResources::submitAndWait(VkCommandBuffer c) {
+    Vk& vk = *vk_;
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &c;
+    VK_TRY(vk.ResetFences(ctx_->device, 1, &fence_));
+    VK_TRY(vk.QueueSubmit(ctx_->queue, 1, &si, fence_));
+    VK_TRY(vk.WaitForFences(ctx_->device, 1, &fence_, VK_TRUE, UINT64_MAX));
+    return {};
+}
+
+}  // namespace lockstep::backend_vk

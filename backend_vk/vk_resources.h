@@ -1,0 +1,71 @@
+// backend_vk/vk_resources.h — buffers, images, memory, staging uploads, and the command buffers
+// and fence they are submitted with.
+//
+// Every buffer is host-visible and coherent, mapped for its lifetime (lavapipe's memory is host
+// memory: a staging copy would only add a memcpy); images are device-local when the device says
+// so and are filled through a staging buffer. One VkDeviceMemory per resource: lavapipe has no
+// allocation-count limit worth sub-allocating for at Lockstep's sizes (maxMemoryAllocationCount is
+// 4096 on lavapipe; a frame holds a few hundred), see docs/design-notes.md.
+#pragma once
+#include <cstring>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "backend_vk/vk_api.h"
+#include "backend_vk/vk_context.h"
+#include "core/status.h"
+
+namespace lockstep::backend_vk {
+
+struct Buffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;
+};
+
+struct ImageGpu {  // a 2D image with one level and its view
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+};
+
+class VkResources {
+public:
+    VkCommandBuffer frameCmd = VK_NULL_HANDLE;   // draw(): the frame
+    VkCommandBuffer readCmd = VK_NULL_HANDLE;    // readback(): image -> buffer copies
+    VkCommandBuffer uploadCmd = VK_NULL_HANDLE;  // staging uploads
+
+    // Command pool, the three command buffers and the fence.
+    core::Status create(Vk& vk, const VkContext& ctx);
+    void destroy();
+
+    // A mapped host-visible coherent buffer of at least `size` bytes (min 16); replaces `b`.
+    core::Status createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Buffer& b, const char* what);
+    template <typename T>
+    core::Status uploadArray(const std::vector<T>& data, VkBufferUsageFlags usage, Buffer& b, const char* what) {
+        LOCKSTEP_TRY(createBuffer(VkDeviceSize(data.size() * sizeof(T)), usage, b, what));
+        if (!data.empty()) std::memcpy(b.mapped, data.data(), data.size() * sizeof(T));
+        return {};
+    }
+    void destroyBuffer(Buffer& b);
+
+    // A w x h optimal-tiling image (device-local memory when there is any) and its view.
+    core::Status createImage(int w, int h, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect, ImageGpu& out);
+    void destroyImage(ImageGpu& img);
+    // A R8G8B8A8_UNORM texture (GL_RGBA8, row 0 = t 0) filled through a staging buffer and left in
+    // SHADER_READ_ONLY_OPTIMAL. Submits on uploadCmd and waits.
+    core::Status uploadTexture(int w, int h, const std::uint8_t* rgba, ImageGpu& out);
+
+    // Submits one recorded command buffer and waits for it on the fence.
+    core::Status submitAndWait(VkCommandBuffer c);
+
+private:
+    Vk* vk_ = nullptr;
+    const VkContext* ctx_ = nullptr;
+    VkCommandPool pool_ = VK_NULL_HANDLE;
+    VkFence fence_ = VK_NULL_HANDLE;
+};
+
+}  // namespace lockstep::backend_vk

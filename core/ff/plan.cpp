@@ -1,0 +1,258 @@
+// core/ff/plan.cpp — see plan.h. The rules were measured on llvmpipe and read from Mesa 22.3's
+// source (draw module, llvmpipe setup, st/mesa); each names where it comes from.
+#include "core/ff/plan.h"
+
+#include <algorithm>
+
+namespace lockstep::core::ff {
+
+const std::array<std::uint32_t, kSpecCount> kSpecIds = {
+    FF_SPEC_POSITION_FORM, FF_SPEC_LIT, FF_SPEC_NUM_LIGHTS,
+    FF_SPEC_KIND0 + 0, FF_SPEC_KIND0 + 1, FF_SPEC_KIND0 + 2, FF_SPEC_KIND0 + 3,
+    FF_SPEC_KIND0 + 4, FF_SPEC_KIND0 + 5, FF_SPEC_KIND0 + 6, FF_SPEC_KIND0 + 7,
+    FF_SPEC_EYE, FF_SPEC_TWO_SIDE, FF_SPEC_LOCAL_VIEWER, FF_SPEC_NORMALIZE, FF_SPEC_RESCALE,
+    FF_SPEC_SHININESS_ZERO, FF_SPEC_VERTEX_COLOR, FF_SPEC_TEX_MATRIX, FF_SPEC_POINT_SIZE, FF_SPEC_POLYGON_POINTS,
+    FF_SPEC_CURRENT_COLOR, FF_SPEC_ALPHA_FUNC, FF_SPEC_TEX_ENV, FF_SPEC_EDGE_PASS,
+};
+static_assert(kSpecCount == 25 && kSpecEye == 11 && kSpecVertexCount == 21, "kSpecIds lists every slot in order");
+
+std::string drawLabel(std::size_t index, const Draw& d) { return "draw " + std::to_string(index) + " '" + d.name + "'"; }
+
+Status checkMesh(const Mesh& m) {
+    const std::size_t n = m.positions.size();
+    auto sized = [&](std::size_t k, const char* what) -> Status {
+        if (k != 0 && k != n)
+            return Status::error("mesh '" + m.name + "' has " + std::to_string(k) + " " + what + " for " + std::to_string(n) + " positions");
+        return {};
+    };
+    LOCKSTEP_TRY(sized(m.normals.size(), "normals"));
+    LOCKSTEP_TRY(sized(m.colors.size(), "colours"));
+    LOCKSTEP_TRY(sized(m.texcoords.size(), "texcoords"));
+    for (std::size_t k = 0; k < m.indices.size(); ++k)
+        if (m.indices[k] >= n)
+            return Status::error("mesh '" + m.name + "' index " + std::to_string(k) + " = " + std::to_string(m.indices[k]) +
+                                 " is out of range (" + std::to_string(n) + " positions)");
+    if (m.vertexCount() > std::size_t(0x7fffffff)) return Status::error("mesh '" + m.name + "' is too large for GLsizei");
+    return {};
+}
+
+Status checkTexture(const Texture& t) {
+    if (t.width <= 0 || t.height <= 0)
+        return Status::error("texture '" + t.name + "' is " + std::to_string(t.width) + "x" + std::to_string(t.height));
+    if (t.rgba.size() != std::size_t(t.width) * std::size_t(t.height) * 4)
+        return Status::error("texture '" + t.name + "' has " + std::to_string(t.rgba.size()) + " bytes for " + std::to_string(t.width) +
+                             "x" + std::to_string(t.height) + " RGBA8 texels");
+    return {};
+}
+
+Status checkFrame(const Frame& frame, const DeviceLimits& lim) {
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        const Draw& d = frame.draws[i];
+        const RenderState& s = d.state;
+        const std::string label = drawLabel(i, d);
+        if (!d.mesh) return Status::error(label + " has no mesh");
+        if (!(s.pointSize >= 1.0f) || float(ffLegacyPointSize(s.pointSize)) > lim.maxPointSize)
+            return Status::error(label + ": point size " + std::to_string(s.pointSize) + " outside 1.." + std::to_string(lim.maxPointSize) +
+                                 " (pointSizeRange)");
+        if (!(s.lineWidth >= lim.minLineWidth && s.lineWidth <= lim.maxLineWidth))
+            return Status::error(label + ": line width " + std::to_string(s.lineWidth) + " outside " + std::to_string(lim.minLineWidth) + ".." +
+                                 std::to_string(lim.maxLineWidth) + " (lineWidthRange)");
+        if (Status st = checkMesh(*d.mesh); !st) return Status::error(label + ": " + st.message());
+        if (d.texture)
+            if (Status st = checkTexture(*d.texture); !st) return Status::error(label + ": " + st.message());
+    }
+    return {};
+}
+
+namespace {
+
+bool isLineMode(Prim m) { return m == Prim::Lines || m == Prim::LineStrip || m == Prim::LineLoop; }
+
+// The draw module's clip mask (no guard band): x > w, x + w < 0, the same for y and z.
+bool outsideClipVolume(const glm::vec4& t) {
+    return t.x > t.w || t.x + t.w < 0.0f || t.y > t.w || t.y + t.w < 0.0f || t.z > t.w || t.z + t.w < 0.0f;
+}
+
+bool anyOutsideClipVolume(const Mesh& mesh, const FFUniforms& u) {
+    for (std::size_t k = 0; k < mesh.vertexCount(); k++)
+        if (outsideClipVolume(clipPosition(u, mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]]))) return true;
+    return false;
+}
+
+// The specialisation constants for one draw, read off the same FFUniforms the shaders get, so the
+// key and the constants cannot disagree. State the shaders do not use is zeroed (fewer pipelines).
+FFKey keyFor(const FFUniforms& u, const Draw& d, int positionForm, bool textureMatrix, int pointSize, bool polygonPoints) {
+    FFKey k{};
+    const int fl = u.flags.x;
+    const bool lit = (fl & kFFLighting) != 0;
+    k[kSpecPositionForm] = positionForm;
+    k[kSpecLit] = lit;
+    if (lit) {
+        k[kSpecNumLights] = u.flags.y;
+        for (int i = 0; i < u.flags.y && i < kFFMaxLights; ++i) k[kSpecKind0 + i] = u.lights[i].kind.x;
+        k[kSpecEye] = (fl & kFFEyeSpace) != 0;
+        k[kSpecTwoSide] = (fl & kFFTwoSide) != 0;
+        k[kSpecLocalViewer] = (fl & kFFLocalViewer) != 0;
+        k[kSpecNormalize] = (fl & kFFNormalize) != 0;
+        k[kSpecRescale] = (fl & kFFRescale) != 0;
+        k[kSpecShininessZero] = (fl & kFFShininessZero) != 0;
+    } else {
+        k[kSpecVertexColor] = (fl & kFFVertexColor) != 0;
+        k[kSpecCurrentColor] = !k[kSpecVertexColor];
+    }
+    k[kSpecTexMatrix] = d.texture != nullptr && textureMatrix;
+    k[kSpecPointSize] = pointSize;
+    k[kSpecPolygonPoints] = pointSize > 0 && polygonPoints;
+    k[kSpecAlphaFunc] = d.state.alphaTest ? int(d.state.alphaFunc) : -1;
+    k[kSpecTexEnv] = d.texture ? int(d.texEnv) : 0;
+    return k;
+}
+
+// The interface variant: flat colours, a back colour (two-sided lighting), a texture coordinate.
+unsigned variantFor(const FFUniforms& u, const Draw& d) {
+    unsigned v = 0;
+    if (d.state.shadeModel == ShadeModel::Flat) v |= FF_VARIANT_FLAT;
+    if ((u.flags.x & kFFLighting) && (u.flags.x & kFFTwoSide)) v |= FF_VARIANT_TWO_SIDE;
+    if (d.texture) v |= FF_VARIANT_TEXTURED;
+    return v;
+}
+
+// Wide GL points and lines reach past a viewport smaller than the target (GL's viewport does not
+// scissor; a point is clipped by its centre only, a wide line as a segment). lavapipe cuts every
+// primitive at the Vulkan viewport (llvmpipe's setup clips to it whenever point_size_per_vertex is
+// set, as lavapipe always sets it), so such draws get a wider viewport and ff.vert places the
+// point square or line through it (rasterViewport). A line that GL clips gets clip distances at
+// GL's view volume (lavapipe would clip it against its guard band: other endpoints, other pixels).
+void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, DrawPlan& p) {
+    const Viewport v = frame.effectiveViewport();
+    const RenderState& st = d.state;
+    const Prim mode = d.mesh->mode;
+    const bool covers = v.x <= 0 && v.y <= 0 && v.x + v.width >= frame.width && v.y + v.height >= frame.height;
+    const bool wideLines = isLineMode(mode) && st.lineWidth > 1.0f;
+    if (wideLines && !covers) {
+        // 2^k times GL's viewport around the same centre (k >= 1 per axis, the least that covers
+        // the target): scaling clip x, y by 2^-k is exact, so are the window coordinates.
+        const float hw = float(v.width) * 0.5f, hh = float(v.height) * 0.5f;
+        const float cx = float(v.x) + hw, cy = float(v.y) + hh;
+        float sx = 2.0f, sy = 2.0f;
+        while (sx < 65536.0f && (cx - sx * hw > 0.0f || cx + sx * hw < float(frame.width))) sx *= 2.0f;
+        while (sy < 65536.0f && (cy - sy * hh > 0.0f || cy + sy * hh < float(frame.height))) sy *= 2.0f;
+        const float w[4] = {cx - sx * hw, cy - sy * hh, 2.0f * sx * hw, 2.0f * sy * hh};
+        if (w[2] <= lim.maxViewport[0] && w[3] <= lim.maxViewport[1] && w[0] >= lim.viewportBounds[0] && w[1] >= lim.viewportBounds[0] &&
+            w[0] + w[2] <= lim.viewportBounds[1] && w[1] + w[3] <= lim.viewportBounds[1]) {
+            std::copy(w, w + 4, p.viewport);
+            p.uniforms.rasterViewport = glm::vec4(cx, cy, sx * hw, sy * hh);
+            p.wideViewport = p.clipViewport = true;
+        }
+    } else if (isLineMode(mode) && anyOutsideClipVolume(*d.mesh, p.uniforms)) {
+        p.clipViewport = true;
+    } else if (mode == Prim::Points && ffLegacyPointSize(st.pointSize) > 1 && !covers) {
+        const int x0 = std::min(v.x, 0), y0 = std::min(v.y, 0);
+        const int x1 = std::max(v.x + v.width, frame.width), y1 = std::max(v.y + v.height, frame.height);
+        p.viewport[0] = float(x0); p.viewport[1] = float(y0); p.viewport[2] = float(x1 - x0); p.viewport[3] = float(y1 - y0);
+        const float hw = float(x1 - x0) * 0.5f, hh = float(y1 - y0) * 0.5f;
+        p.uniforms.rasterViewport = glm::vec4(float(x0) + hw, float(y0) + hh, hw, hh);
+        p.wideViewport = true;
+    }
+    p.viewport[4] = float(frame.depthNear);
+    p.viewport[5] = float(frame.depthFar);
+}
+
+}  // namespace
+
+glm::vec4 clipPosition(const FFUniforms& u, const glm::vec4& v) {
+    glm::vec4 t = u.mvp[0] * v.x;
+    t = v.y * u.mvp[1] + t;
+    t = v.z * u.mvp[2] + t;
+    t = v.w * u.mvp[3] + t;
+    return t;
+}
+
+// llvmpipe's draw module (draw_pt_fetch_shade_pipeline_llvm.c) sends a chunk down its pipeline
+// path with an unfilled polygon mode, else when the chunk's vertices include one outside the clip
+// volume (the vertex shader's clip mask; no guard band). Only the non-indexed path is told apart:
+// an indexed draw splits quads along v1-v3 on both paths.
+std::vector<bool> pipelineChunks(const Mesh& mesh, const FFUniforms& u, bool indexedPath, bool unfilled) {
+    const std::size_t n = mesh.vertexCount();
+    const bool strip = mesh.mode == Prim::QuadStrip;
+    const std::size_t quads = strip ? (n >= 4 ? (n - 2) / 2 : 0) : n / 4;
+    const std::size_t perChunk = strip ? kStripQuadsPerChunk : kQuadsPerChunk;
+    std::vector<bool> chunks((quads + perChunk - 1) / perChunk, unfilled);
+    if (unfilled || indexedPath) return chunks;
+    auto outside = [&](std::size_t k) { return outsideClipVolume(clipPosition(u, mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]])); };
+    for (std::size_t c = 0; c < chunks.size(); c++) {
+        // the chunk's vertices: quads c*perChunk .. ; a strip's chunks share their two edge vertices
+        const std::size_t first = strip ? c * perChunk * 2 : c * perChunk * 4;
+        const std::size_t last = std::min(n, strip ? first + perChunk * 2 + 2 : first + perChunk * 4);
+        for (std::size_t k = first; k < last && !chunks[c]; k++) chunks[c] = outside(k);
+    }
+    return chunks;
+}
+
+DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& limits, int positionForm) {
+    const Draw& d = frame.draws[index];
+    const RenderState& st = d.state;
+    DrawPlan p;
+    p.draw = index;
+    p.uniforms = ffUniforms(frame, d);
+    const Prim mode = d.mesh->mode;
+    // GL reaches glDrawElements (llvmpipe's indexed split of quads) only for an indexed mesh drawn
+    // by glDrawElements, glDrawArrays (which backend_gl turns into glDrawElements for indexed
+    // meshes) or buffer objects; immediate mode and glArrayElement go through Mesa's immediate-mode
+    // path as a plain vertex stream, and non-indexed meshes use glDrawArrays.
+    const bool indexedPath = !d.mesh->indices.empty() && d.submission != Submission::Immediate && d.submission != Submission::ArrayElement;
+    const bool points = mode == Prim::Points, lines = isLineMode(mode), polygons = !points && !lines;
+    const bool unfilled = polygons && (st.polygonFront != PolygonMode::Fill || st.polygonBack != PolygonMode::Fill);
+    // Different front and back modes: GL rasterises the primitives in order, each in its facing's
+    // mode; one pipeline has one mode, so each primitive is recorded on its own.
+    p.perPrimitive = polygons && st.polygonFront != st.polygonBack;
+    planViewport(frame, d, limits, p);
+
+    // llvmpipe's glDrawArrays quad split looks at whether the fragment shader has a constant (flat)
+    // input, not at glShadeModel: Mesa's fixed-function fragment program reads no colour with
+    // GL_REPLACE, nor with lighting off and no colour array (it takes the current colour as a
+    // constant), so those flat draws split like smooth ones.
+    const bool readsColour = !(d.texture && d.texEnv == TexEnv::Replace) && (st.lighting || !d.mesh->colors.empty());
+    p.rules.flat = st.shadeModel == ShadeModel::Flat && readsColour;
+    p.rules.indexedPath = indexedPath;
+    p.rules.asList = p.perPrimitive;
+    if (mode == Prim::Quads || mode == Prim::QuadStrip) p.rules.pipelineChunks = pipelineChunks(*d.mesh, p.uniforms, indexedPath, unfilled);
+
+    if (!polygons || st.polygonFront == st.polygonBack) {
+        p.passes.push_back({polygons ? st.polygonFront : PolygonMode::Fill, st.cull, ""});
+    } else {
+        const bool frontCulled = st.cull == CullMode::Front || st.cull == CullMode::FrontAndBack;
+        const bool backCulled = st.cull == CullMode::Back || st.cull == CullMode::FrontAndBack;
+        if (!frontCulled) p.passes.push_back({st.polygonFront, CullMode::Back, " (front faces)"});
+        if (!backCulled) p.passes.push_back({st.polygonBack, CullMode::Front, " (back faces)"});
+    }
+    // Quads, quad strips and polygons are split into triangles whose diagonals carry GL's edge flags.
+    const bool splitPolygons = mode == Prim::Quads || mode == Prim::QuadStrip || mode == Prim::Polygon;
+    const bool anyOffset = st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint;
+    bool biased = false;
+    for (RasterPass& pass : p.passes) {
+        const bool pointRaster = points || (polygons && pass.mode == PolygonMode::Point);
+        const bool lineRaster = lines || (polygons && pass.mode == PolygonMode::Line);
+        // GL offsets polygons only, by the mode they are rasterised in. But llvmpipe (Mesa 22.3)
+        // offsets every filled triangle of a draw that does not need the draw module's pipeline once
+        // any of the three enables is on: st/mesa hands it offset_units/scale whenever one is, and
+        // its triangle setup applies them without looking at offset_tri.
+        pass.depthBias = polygons && ((pass.mode == PolygonMode::Fill && (unfilled ? st.polygonOffsetFill : anyOffset)) ||
+                                      (pass.mode == PolygonMode::Line && st.polygonOffsetLine) ||
+                                      (pass.mode == PolygonMode::Point && st.polygonOffsetPoint));
+        biased |= pass.depthBias;
+        // GL's edge flags: the diagonals of split quads and polygons are not drawn in GL_LINE and
+        // GL_POINT modes (see ff.frag).
+        pass.edgeFlags = polygons && pass.mode != PolygonMode::Fill && splitPolygons;
+        pass.lineWidth = lineRaster ? st.lineWidth : 1.0f;
+        pass.variant = variantFor(p.uniforms, d) | (pass.edgeFlags ? unsigned(FF_VARIANT_EDGE_FLAGS) : 0u);
+        pass.key = keyFor(p.uniforms, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? ffLegacyPointSize(st.pointSize) : 0, polygons);
+        if (pass.edgeFlags) pass.key[kSpecEdgePass] = pass.mode == PolygonMode::Line ? 1 : 2;
+    }
+    (void)biased;
+    p.biasUnits = st.polygonOffsetUnits;
+    p.biasFactor = st.polygonOffsetFactor;
+    return p;
+}
+
+}  // namespace lockstep::core::ff

@@ -1,0 +1,93 @@
+// core/ff/plan.h — API-neutral fixed-function planning, done once per draw, for both backends.
+//
+// GL decides a great deal that a Vulkan program must decide for itself: which diagonal a quad is
+// split along (llvmpipe's draw module: indexed or not, flat or not, clipped or not), whether a
+// draw with different front and back polygon modes is rasterised primitive by primitive, which
+// filled triangles get polygon offset, how wide points and lines reach past a small viewport, and
+// Mesa's fixed-function program key (the shader's specialisation). All of it is computed here from
+// the Frame and the device's limits, with no API in sight; backend_vk turns a DrawPlan into
+// pipelines and commands, and backend_gl checks the same draws with the same messages.
+//
+// Nothing here throws. No GL, Vulkan or window headers.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/ff/lighting.h"
+#include "core/ff/primitives.h"
+#include "core/ff/shader_interface.h"
+#include "core/frame.h"
+#include "core/status.h"
+
+namespace lockstep::core::ff {
+
+// --- checks shared by both backends (messages name the mesh or texture; the caller prefixes the
+//     backend and the draw, e.g. "backend_vk: draw 3 'blade': ") ---
+Status checkMesh(const Mesh& mesh);        // array sizes match positions, indices in range, GLsizei
+Status checkTexture(const Texture& tex);   // non-empty, width * height * 4 bytes
+std::string drawLabel(std::size_t index, const Draw& d);  // "draw 3 'blade'"
+
+// What the rasteriser of the target device accepts (Vulkan: VkPhysicalDeviceLimits).
+struct DeviceLimits {
+    float maxPointSize = 1.0f;
+    float minLineWidth = 1.0f, maxLineWidth = 1.0f;
+    float maxViewport[2] = {0.0f, 0.0f};     // maxViewportDimensions
+    float viewportBounds[2] = {0.0f, 0.0f};  // viewportBoundsRange
+};
+
+// --- Mesa's fixed-function program key, as the shaders' specialisation constants ---
+// Dense slots; kSpecIds[slot] is the constant id of core/ff/shader_interface.h. Slots below
+// kSpecVertexCount belong to ff.vert, the others to ff.frag.
+enum SpecSlot : int {
+    kSpecPositionForm, kSpecLit, kSpecNumLights, kSpecKind0, kSpecEye = kSpecKind0 + kFFMaxLights, kSpecTwoSide,
+    kSpecLocalViewer, kSpecNormalize, kSpecRescale, kSpecShininessZero, kSpecVertexColor, kSpecTexMatrix, kSpecPointSize,
+    kSpecPolygonPoints,
+    kSpecVertexCount,
+    kSpecCurrentColor = kSpecVertexCount, kSpecAlphaFunc, kSpecTexEnv, kSpecEdgePass,
+    kSpecCount
+};
+extern const std::array<std::uint32_t, kSpecCount> kSpecIds;
+using FFKey = std::array<std::int32_t, kSpecCount>;
+
+// One rasterisation of a draw: one polygon mode and cull mode (two passes when the front and back
+// polygon modes differ), with its shader key.
+struct RasterPass {
+    PolygonMode mode = PolygonMode::Fill;   // Fill for point and line primitives
+    CullMode cull = CullMode::None;
+    const char* name = "";                  // "", " (front faces)", " (back faces)"
+    bool depthBias = false;                 // polygon offset applies (llvmpipe's rule, see plan.cpp)
+    bool edgeFlags = false;                 // GL_LINE / GL_POINT over split polygons: GL's edge flags
+    float lineWidth = 1.0f;                 // the rasterised line width (1 unless lines are drawn)
+    unsigned variant = 0;                   // FF_VARIANT_* bits: which shader modules
+    FFKey key{};                            // specialisation constants
+};
+
+struct DrawPlan {
+    std::size_t draw = 0;
+    FFUniforms uniforms{};                  // the shaders' block (rasterViewport set when widened)
+    SplitRules rules;                       // how its primitives are decomposed (core/ff/primitives.h)
+    bool perPrimitive = false;              // record primitive by primitive, passes interleaved
+    bool clipViewport = false;              // FF_CLIP_VIEWPORT module: clip distances at GL's volume
+    bool wideViewport = false;              // rasterise under `viewport` instead of the frame's
+    float viewport[6] = {0, 0, 0, 0, 0, 1}; // x, y, width, height, min depth, max depth
+    float biasUnits = 0.0f, biasFactor = 0.0f;  // glPolygonOffset(factor, units) when a pass biases
+    std::vector<RasterPass> passes;
+};
+
+// Checks every draw against the limits (point size, line width) and the mesh and texture checks,
+// before anything is drawn. Messages: "draw 3 'blade': point size 70 outside 1..64 (pointSizeRange)".
+Status checkFrame(const Frame& frame, const DeviceLimits& limits);
+
+// The plan of draw `index` of `frame`. `positionForm`: ff.vert's experimental position form (0).
+DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& limits, int positionForm = 0);
+
+// Which chunks of a GL_QUADS / GL_QUAD_STRIP draw take llvmpipe's draw-module pipeline path.
+std::vector<bool> pipelineChunks(const Mesh& mesh, const FFUniforms& u, bool indexedPath, bool unfilled);
+
+// A vertex's clip position as ff.vert computes gl_Position (MUL + 3 MAD by columns, unfused).
+glm::vec4 clipPosition(const FFUniforms& u, const glm::vec4& v);
+
+}  // namespace lockstep::core::ff
