@@ -179,8 +179,8 @@ int run(const RenderArgs& a) {
         std::unique_ptr<backend_vk::VkBackend>& b = vkBackend;
         backend_vk::VkOptions opt;
         opt.validation = a.validation;
+        if (a.trace) opt.trace = &vkTrace;  // the set-up too: instance, device, pipelines' layouts, shaders
         core::Status s = backend_vk::createVkBackend(opt, b);
-        if (s && a.trace) b->setTrace(&vkTrace);
         if (s) s = b->render(frame, vk);
         if (!s) return fail(kFailure, "Vulkan backend: " + s.message());
         const auto dev = b->device();

@@ -151,7 +151,10 @@ private:
     R call(const char* name, R(VKAPI_PTR* fn)(P...), A... args) {
         if constexpr (std::is_void_v<R>) {
             fn(P(args)...);
-            if (trace_) record(name, {fmt(P(args))...}, "", handleOut(P(args)...));
+            if (trace_) {
+                record(name, {fmt(P(args))...}, "", handleOut(P(args)...));
+                if (name[2] == 'D' || name[2] == 'F') forgetSecond(name, P(args)...);  // vkDestroy* / vkFree*
+            }
         } else {
             R r = fn(P(args)...);
             if (trace_) record(name, {fmt(P(args))...}, fmt(r), handleOut(P(args)...));
@@ -163,6 +166,14 @@ private:
         (created(out, args), ...);
         return out;
     }
+    // After vkDestroyX(device, handle) / vkFreeMemory(device, memory): a later handle with the
+    // same value is a new object and gets a new name.
+    template <typename P0, typename P1, typename... P> void forgetSecond(const char* name, P0, P1 h, P...) {
+        if constexpr (VkHandleName<P1>::value != nullptr)
+            if ((std::string(name).rfind("vkDestroy", 0) == 0 || std::string(name).rfind("vkFree", 0) == 0) && h != VK_NULL_HANDLE)
+                names_.erase(reinterpret_cast<std::uintptr_t>(h));
+    }
+    template <typename P0> void forgetSecond(const char*, P0) {}
     void record(const char* name, std::vector<std::string> args, std::string result, std::string handle);
 
     VkApi fns_;

@@ -14,6 +14,7 @@ pkgs=(
   libimgui-dev
   xvfb xauth python3
   python3-yaml
+  gfxreconstruct
 )
 # `make fuzz-readers` only (not make test): clang with libFuzzer and the sanitizer runtimes.
 if [ "${1:-}" = --fuzz ]; then pkgs+=(clang-14 libclang-rt-14-dev); fi

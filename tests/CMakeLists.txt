@@ -81,3 +81,7 @@ add_executable(lockstep_conform_unit_tests test_conform_unit.cpp ${PROJECT_SOURC
   ${PROJECT_SOURCE_DIR}/app/conform_shard.cpp ${PROJECT_SOURCE_DIR}/app/report.cpp)
 target_link_libraries(lockstep_conform_unit_tests PRIVATE lockstep_core nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(lockstep_conform_unit_tests DISCOVERY_TIMEOUT 60)
+
+# The Vulkan trace holds every call GFXReconstruct captures (skips without gfxreconstruct).
+add_test(NAME trace.vk_gfxr COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_vk_trace_gfxr.py $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/vk-gfxr)
+set_tests_properties(trace.vk_gfxr PROPERTIES SKIP_RETURN_CODE 77)
