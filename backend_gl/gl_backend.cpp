@@ -11,6 +11,7 @@
 
 #include "backend_gl/gl_api.h"
 #include "backend_gl/gl_context.h"
+#include "core/ff/plan.h"
 
 namespace lockstep::backend_gl {
 
@@ -145,7 +146,7 @@ const char* submissionLabel(core::Submission s) {
     return "?";
 }
 
-std::string drawLabel(std::size_t i, const core::Draw& d) { return "draw " + std::to_string(i) + " '" + d.name + "'"; }
+using core::ff::drawLabel;
 
 void* loadProc(void* user, const char* name) { return static_cast<GlContext*>(user)->proc(name); }
 
@@ -270,24 +271,10 @@ struct GlBackend::Impl {
         return {};
     }
 
+    // core::ff::checkMesh (the checks backend_vk makes too), once per mesh id.
     Status validate(const core::Mesh& m, const std::string& label) {
         if (m.id != 0 && validated.count(m.id)) return {};
-        const std::size_t n = m.positions.size();
-        auto sized = [&](std::size_t k, const char* what) -> Status {
-            if (k != 0 && k != n)
-                return Status::error("backend_gl: " + label + ": mesh '" + m.name + "' has " + std::to_string(k) + " " + what +
-                                     " for " + std::to_string(n) + " positions");
-            return {};
-        };
-        LOCKSTEP_TRY(sized(m.normals.size(), "normals"));
-        LOCKSTEP_TRY(sized(m.colors.size(), "colours"));
-        LOCKSTEP_TRY(sized(m.texcoords.size(), "texcoords"));
-        for (std::size_t k = 0; k < m.indices.size(); ++k)
-            if (m.indices[k] >= n)
-                return Status::error("backend_gl: " + label + ": mesh '" + m.name + "' index " + std::to_string(k) + " = " +
-                                     std::to_string(m.indices[k]) + " is out of range (" + std::to_string(n) + " positions)");
-        if (m.vertexCount() > std::size_t(0x7fffffff))
-            return Status::error("backend_gl: " + label + ": mesh '" + m.name + "' is too large for GLsizei");
+        if (Status st = core::ff::checkMesh(m); !st) return Status::error("backend_gl: " + label + ": " + st.message());
         if (m.id != 0) validated.insert(m.id);
         return {};
     }
@@ -405,11 +392,7 @@ struct GlBackend::Impl {
     }
 
     Status validateTexture(const core::Texture& t, const std::string& label) {
-        if (t.width <= 0 || t.height <= 0)
-            return Status::error("backend_gl: " + label + ": texture '" + t.name + "' is " + std::to_string(t.width) + "x" + std::to_string(t.height));
-        if (t.rgba.size() != std::size_t(t.width) * std::size_t(t.height) * 4)
-            return Status::error("backend_gl: " + label + ": texture '" + t.name + "' has " + std::to_string(t.rgba.size()) +
-                                 " bytes for " + std::to_string(t.width) + "x" + std::to_string(t.height) + " RGBA8 texels");
+        if (Status st = core::ff::checkTexture(t); !st) return Status::error("backend_gl: " + label + ": " + st.message());
         return {};
     }
 
@@ -479,7 +462,7 @@ struct GlBackend::Impl {
             gl.Enable(GL_TEXTURE_2D);
             bindTexture(*d.texture);
             gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, glTexEnvMode(d.texEnv));
-            if (d.mesh->texcoords.empty()) gl.TexCoord2f(0.0f, 0.0f);  // a defined current texcoord for every path
+            if (d.mesh->texcoords.empty()) gl.TexCoord2f(core::ff::kCurrentTexcoord.s, core::ff::kCurrentTexcoord.t);  // for every path
         } else {
             gl.Disable(GL_TEXTURE_2D);
         }
@@ -490,7 +473,7 @@ struct GlBackend::Impl {
             materials(GL_BACK, d.back);
         }
         if (d.mesh->colors.empty()) gl.Color4fv(&s.color[0]);
-        if (d.mesh->normals.empty()) gl.Normal3f(0.0f, 0.0f, 1.0f);  // GL's initial normal, for every path
+        if (d.mesh->normals.empty()) gl.Normal3f(core::ff::kCurrentNormal.x, core::ff::kCurrentNormal.y, core::ff::kCurrentNormal.z);  // GL's initial normal
     }
 
     void lights(const core::Frame& f) {
@@ -628,14 +611,7 @@ Status GlBackend::readback(core::Image& out) {
     gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     gl.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
     LOCKSTEP_TRY(m.check("glReadPixels"));
-    out.resize(w, h);
-    const std::size_t row = std::size_t(w) * 4;
-    for (int y = 0; y < h; ++y) {  // GL rows are bottom-to-top
-        const std::size_t src = std::size_t(h - 1 - y);
-        std::memcpy(&out.rgba[std::size_t(y) * row], &rgba[src * row], row);
-        for (int x = 0; x < w; ++x)
-            out.depth[std::size_t(y) * w + x] = core::depthFromUnorm24(depth[src * w + std::size_t(x)] >> 8);
-    }
+    core::imageFromBottomUp(w, h, rgba.data(), depth.data(), 8, out);  // GL rows are bottom-to-top
     return {};
 }
 

@@ -70,6 +70,22 @@ VkSamplerAddressMode vkWrap(core::Texture::Wrap w) {
 
 }  // namespace
 
+// The recorded form of one pass of one draw (two passes per primitive when glPolygonMode differs
+// between front and back faces: each primitive is recorded on its own, in order).
+struct Recorded {
+    std::size_t draw;
+    VkPipeline pipeline;
+    const MeshGpu* mesh;
+    const std::pair<Buffer, PrimitiveList>* list;
+    const EdgeFlagGeometry* edges;  // non-null: a GL_LINE / GL_POINT pass over split polygons
+    uint32_t offset;                // of the draw's FFUniforms
+    VkDescriptorSet textureSet;
+    float biasUnits, biasFactor;
+    uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
+    bool wideViewport;              // recorded under `viewport` instead of the frame's
+    VkViewport viewport;
+};
+
 struct VkBackend::Impl {
     Vk vk;
     VkContext ctx;
@@ -109,6 +125,8 @@ struct VkBackend::Impl {
     Status ensureEdgeFlagged(const core::Mesh& mesh, const core::ff::SplitRules& rules, MeshGpu& gpu, const core::ff::PrimitiveList& list, const EdgeFlagGeometry*& out);
     Status textureSet(const core::Draw* d, VkDescriptorSet& out);
     Status drawFrame(const core::Frame& frame);
+    Status prepare(const core::Frame& frame, std::vector<Recorded>& recs);       // plans, caches, pipelines
+    Status record(const core::Frame& frame, const std::vector<Recorded>& recs);  // the command buffer
     Status readback(core::Image& out);
 };
 
@@ -237,9 +255,9 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, const core::ff::Split
         MeshGpu m;
         // Missing arrays take GL's current values: normal (0,0,1), texcoord (0,0) (backend_gl sets
         // it for textured draws); colours are then ignored by the shader.
-        std::vector<glm::vec3> normals = mesh.normals.empty() ? std::vector<glm::vec3>(n, glm::vec3(0, 0, 1)) : mesh.normals;
-        std::vector<glm::vec4> colors = mesh.colors.empty() ? std::vector<glm::vec4>(n, glm::vec4(1.0f)) : mesh.colors;
-        std::vector<glm::vec2> texcoords = mesh.texcoords.empty() ? std::vector<glm::vec2>(n, glm::vec2(0.0f)) : mesh.texcoords;
+        std::vector<glm::vec3> normals = mesh.normals.empty() ? std::vector<glm::vec3>(n, core::ff::kCurrentNormal) : mesh.normals;
+        std::vector<glm::vec4> colors = mesh.colors.empty() ? std::vector<glm::vec4>(n, core::ff::kUnreadColor) : mesh.colors;
+        std::vector<glm::vec2> texcoords = mesh.texcoords.empty() ? std::vector<glm::vec2>(n, core::ff::kCurrentTexcoord) : mesh.texcoords;
         LOCKSTEP_TRY(res.uploadArray(mesh.positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.positions, "positions"));
         LOCKSTEP_TRY(res.uploadArray(normals, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.normals, "normals"));
         LOCKSTEP_TRY(res.uploadArray(colors, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, m.colors, "colours"));
@@ -266,9 +284,9 @@ Status VkBackend::Impl::ensureEdgeFlagged(const core::Mesh& mesh, const core::ff
     const std::string key = splitKey(rules);
     if (auto it = gpu.edgeFlagged.find(key); it != gpu.edgeFlagged.end()) { out = &it->second; return {}; }
     const std::size_t corners = list.indices.size();
-    std::vector<glm::vec4> positions(corners), colors(corners, glm::vec4(1.0f));
-    std::vector<glm::vec3> normals(corners, glm::vec3(0, 0, 1)), corner(corners);
-    std::vector<glm::vec2> texcoords(corners, glm::vec2(0.0f));
+    std::vector<glm::vec4> positions(corners), colors(corners, core::ff::kUnreadColor);
+    std::vector<glm::vec3> normals(corners, core::ff::kCurrentNormal), corner(corners);
+    std::vector<glm::vec2> texcoords(corners, core::ff::kCurrentTexcoord);
     std::vector<uint32_t> internal(corners), indices(corners);
     for (std::size_t c = 0; c < corners; ++c) {
         const uint32_t v = list.indices[c];
@@ -379,29 +397,24 @@ Status VkBackend::Impl::textureSet(const core::Draw* d, VkDescriptorSet& out) {
 }
 
 
-// ---------------------------------------------------------------------------------------------
-// The recorded form of one pass of one draw (two passes per primitive when glPolygonMode differs
-// between front and back faces: each primitive is recorded on its own, in order).
-struct Recorded {
-    std::size_t draw;
-    VkPipeline pipeline;
-    const MeshGpu* mesh;
-    const std::pair<Buffer, PrimitiveList>* list;
-    const EdgeFlagGeometry* edges;  // non-null: a GL_LINE / GL_POINT pass over split polygons
-    uint32_t offset;                // of the draw's FFUniforms
-    VkDescriptorSet textureSet;
-    float biasUnits, biasFactor;
-    uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
-    bool wideViewport;              // recorded under `viewport` instead of the frame's
-    VkViewport viewport;
-};
-
 Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     if (Status s = core::ff::checkFrame(frame, ctx.limits); !s) return Status::error("backend_vk: " + s.message());
-    core::Trace* trace = vk.trace();
     std::vector<Recorded> recs;
     {
-        core::TracePhaseScope setup(trace, core::TracePhase::Setup);  // what is created here is cached across frames
+        core::TracePhaseScope setup(vk.trace(), core::TracePhase::Setup);  // what is created here is cached across frames
+        LOCKSTEP_TRY(prepare(frame, recs));
+    }
+    LOCKSTEP_TRY(record(frame, recs));
+    // Submit and wait (the render pass leaves colour and depth in TRANSFER_SRC_OPTIMAL).
+    LOCKSTEP_TRY(res.submitAndWait(res.frameCmd));
+    haveFrame = true;
+    return {};
+}
+
+// The target, the uniforms, and per draw its plan, mesh buffers, texture and pipelines.
+Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>& recs) {
+    core::Trace* trace = vk.trace();
+    {
         LOCKSTEP_TRY(ensureTarget(frame.width, frame.height));
         for (ImageGpu& t : tempTextures) res.destroyImage(t);  // the previous frame has been waited for
         tempTextures.clear();
@@ -443,8 +456,12 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         }
         if (trace) trace->endNode();
     }
+    return {};
+}
 
-    // Record: clear, draws.
+// Clear, then the recorded passes in order.
+Status VkBackend::Impl::record(const core::Frame& frame, const std::vector<Recorded>& recs) {
+    core::Trace* trace = vk.trace();
     const VkCommandBuffer cmd = res.frameCmd;
     VK_TRY(vk.ResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -500,10 +517,6 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     if (trace) trace->endNode();
     vk.CmdEndRenderPass(cmd);
     VK_TRY(vk.EndCommandBuffer(cmd));
-
-    // Submit and wait (the render pass leaves colour and depth in TRANSFER_SRC_OPTIMAL).
-    LOCKSTEP_TRY(res.submitAndWait(cmd));
-    haveFrame = true;
     return {};
 }
 
@@ -533,15 +546,9 @@ Status VkBackend::Impl::readback(core::Image& out) {
     VK_TRY(vk.EndCommandBuffer(res.readCmd));
     LOCKSTEP_TRY(res.submitAndWait(res.readCmd));
 
-    out.resize(width, height);
-    const auto* rgba = static_cast<const std::uint8_t*>(colorReadback.mapped);
-    const auto* z = static_cast<const std::uint32_t*>(depthReadback.mapped);
-    for (int y = 0; y < height; ++y) {
-        const int src = height - 1 - y;  // VK row 0 is GL's bottom row; Image row 0 is the top
-        std::memcpy(&out.rgba[std::size_t(y) * width * 4], rgba + std::size_t(src) * width * 4, std::size_t(width) * 4);
-        for (int x = 0; x < width; ++x)
-            out.depth[std::size_t(y) * width + x] = core::depthFromUnorm24(z[std::size_t(src) * width + x]);
-    }
+    // Vulkan memory row 0 is GL's bottom row (positive viewport height); depth words are X8_D24.
+    core::imageFromBottomUp(width, height, static_cast<const std::uint8_t*>(colorReadback.mapped),
+                            static_cast<const std::uint32_t*>(depthReadback.mapped), 0, out);
     return {};
 }
 

@@ -75,6 +75,54 @@ VkCullModeFlags cullMode(core::CullMode c) {
     return VK_CULL_MODE_NONE;
 }
 
+// The fixed-function part of a pipeline: what GL keeps as rasteriser, depth and blend state.
+// Filled in place (the structs point at each other).
+struct FixedState {
+    VkPipelineViewportDepthClipControlCreateInfoEXT clip{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_DEPTH_CLIP_CONTROL_CREATE_INFO_EXT};
+    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    VkPipelineRasterizationProvokingVertexStateCreateInfoEXT pv{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT};
+    VkPipelineRasterizationLineStateCreateInfoEXT line{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT};
+    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    VkPipelineColorBlendAttachmentState cb{};
+    VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    VkDynamicState dyn[3] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_DEPTH_BIAS};
+    VkPipelineDynamicStateCreateInfo dys{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+};
+
+void fillFixedState(const PipelineKey& key, FixedState& s) {
+    s.clip.negativeOneToOne = VK_TRUE;  // GL clip-space z in [-w, w]
+    s.vp.pNext = &s.clip;
+    s.vp.viewportCount = 1;
+    s.vp.scissorCount = 1;
+
+    s.pv.provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
+    s.line.lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT;
+    s.pv.pNext = &s.line;
+    s.rs.pNext = &s.pv;
+    s.rs.polygonMode = vkPolygonMode(key.polygonMode);
+    s.rs.cullMode = cullMode(key.cull);
+    // Positive viewport height keeps GL's window orientation in memory, which flips the apparent winding.
+    s.rs.frontFace = key.frontFace == core::FrontFace::CCW ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    s.rs.lineWidth = key.lineWidth;
+    s.rs.depthBiasEnable = key.depthBias ? VK_TRUE : VK_FALSE;  // factors: vkCmdSetDepthBias per draw
+
+    s.ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    s.ds.depthTestEnable = key.depthTest ? VK_TRUE : VK_FALSE;
+    s.ds.depthWriteEnable = key.depthTest && key.depthMask ? VK_TRUE : VK_FALSE;  // GL writes no depth with the test off
+    s.ds.depthCompareOp = compareOp(key.depthFunc);
+    s.cb.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    s.cb.blendEnable = key.blend ? VK_TRUE : VK_FALSE;
+    s.cb.srcColorBlendFactor = s.cb.srcAlphaBlendFactor = blendFactor(key.src);
+    s.cb.dstColorBlendFactor = s.cb.dstAlphaBlendFactor = blendFactor(key.dst);
+    s.cb.colorBlendOp = s.cb.alphaBlendOp = VK_BLEND_OP_ADD;
+    s.cbs.attachmentCount = 1;
+    s.cbs.pAttachments = &s.cb;
+    s.dys.dynamicStateCount = key.depthBias ? 3 : 2;
+    s.dys.pDynamicStates = s.dyn;
+}
+
 }  // namespace
 
 PipelineKey pipelineKey(const core::ff::DrawPlan& plan, const core::ff::RasterPass& pass, const core::Draw& d, Topology topology) {
@@ -251,58 +299,19 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     ia.topology = vkTopology(key.topology);
 
-    VkPipelineViewportDepthClipControlCreateInfoEXT clip{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_DEPTH_CLIP_CONTROL_CREATE_INFO_EXT};
-    clip.negativeOneToOne = VK_TRUE;  // GL clip-space z in [-w, w]
-    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    vp.pNext = &clip;
-    vp.viewportCount = 1;
-    vp.scissorCount = 1;
-
-    VkPipelineRasterizationProvokingVertexStateCreateInfoEXT pv{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT};
-    pv.provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
-    VkPipelineRasterizationLineStateCreateInfoEXT line{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT};
-    line.lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT;
-    pv.pNext = &line;
-    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    rs.pNext = &pv;
-    rs.polygonMode = vkPolygonMode(key.polygonMode);
-    rs.cullMode = cullMode(key.cull);
-    // Positive viewport height keeps GL's window orientation in memory, which flips the apparent winding.
-    rs.frontFace = key.frontFace == core::FrontFace::CCW ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    rs.lineWidth = key.lineWidth;
-    rs.depthBiasEnable = key.depthBias ? VK_TRUE : VK_FALSE;  // factors: vkCmdSetDepthBias per draw
-
-    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    ds.depthTestEnable = key.depthTest ? VK_TRUE : VK_FALSE;
-    ds.depthWriteEnable = key.depthTest && key.depthMask ? VK_TRUE : VK_FALSE;  // GL writes no depth with the test off
-    ds.depthCompareOp = compareOp(key.depthFunc);
-    VkPipelineColorBlendAttachmentState cb{};
-    cb.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    cb.blendEnable = key.blend ? VK_TRUE : VK_FALSE;
-    cb.srcColorBlendFactor = cb.srcAlphaBlendFactor = blendFactor(key.src);
-    cb.dstColorBlendFactor = cb.dstAlphaBlendFactor = blendFactor(key.dst);
-    cb.colorBlendOp = cb.alphaBlendOp = VK_BLEND_OP_ADD;
-    VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    cbs.attachmentCount = 1;
-    cbs.pAttachments = &cb;
-    VkDynamicState dyn[3] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_DEPTH_BIAS};
-    VkPipelineDynamicStateCreateInfo dys{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dys.dynamicStateCount = key.depthBias ? 3 : 2;
-    dys.pDynamicStates = dyn;
-
+    FixedState fs;
+    fillFixedState(key, fs);
     VkGraphicsPipelineCreateInfo gpi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
     gpi.stageCount = 2;
     gpi.pStages = stages;
     gpi.pVertexInputState = &vin;
     gpi.pInputAssemblyState = &ia;
-    gpi.pViewportState = &vp;
-    gpi.pRasterizationState = &rs;
-    gpi.pMultisampleState = &ms;
-    gpi.pDepthStencilState = &ds;
-    gpi.pColorBlendState = &cbs;
-    gpi.pDynamicState = &dys;
+    gpi.pViewportState = &fs.vp;
+    gpi.pRasterizationState = &fs.rs;
+    gpi.pMultisampleState = &fs.ms;
+    gpi.pDepthStencilState = &fs.ds;
+    gpi.pColorBlendState = &fs.cbs;
+    gpi.pDynamicState = &fs.dys;
     gpi.layout = layout;
     gpi.renderPass = renderPass;
     gpi.subpass = 0;

@@ -3,9 +3,8 @@
 //
 // Every buffer is host-visible and coherent, mapped for its lifetime (lavapipe's memory is host
 // memory: a staging copy would only add a memcpy); images are device-local when the device says
-// so and are filled through a staging buffer. One VkDeviceMemory per resource: lavapipe has no
-// allocation-count limit worth sub-allocating for at Lockstep's sizes (maxMemoryAllocationCount is
-// 4096 on lavapipe; a frame holds a few hundred), see docs/design-notes.md.
+// so and are filled through a staging buffer. Not sub-allocated yet: one VkDeviceMemory per
+// resource (a model's frame holds tens to a few hundred); this class is where that would change.
 #pragma once
 #include <cstring>
 #include <vector>

@@ -263,3 +263,17 @@ Status readColorPng(const std::string& path, Image& out) {
 }
 
 }  // namespace lockstep::core
+
+namespace lockstep::core {
+
+void imageFromBottomUp(int w, int h, const std::uint8_t* rgba, const std::uint32_t* depth, int depthShift, Image& out) {
+    out.resize(w, h);
+    const std::size_t row = std::size_t(w) * 4;
+    for (int y = 0; y < h; ++y) {
+        const std::size_t src = std::size_t(h - 1 - y);
+        std::memcpy(&out.rgba[std::size_t(y) * row], rgba + src * row, row);
+        for (int x = 0; x < w; ++x) out.depth[std::size_t(y) * w + x] = depthFromUnorm24(depth[src * w + std::size_t(x)] >> depthShift);
+    }
+}
+
+}  // namespace lockstep::core

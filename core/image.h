@@ -22,6 +22,11 @@ struct Image {
 // VK: D24_UNORM_S8_UINT copied as X8_D24) and convert it to float with this one function.
 inline float depthFromUnorm24(std::uint32_t z24) { return float(double(z24 & 0xFFFFFFu) / 16777215.0); }
 
+// A w x h readback whose row 0 is the bottom (GL's window rows, and Vulkan memory with a positive
+// viewport height) into `out`, top row first: RGBA8 rows, and 32-bit depth words holding the 24-bit
+// depth at bit `depthShift` (GL's GL_UNSIGNED_INT: 8; Vulkan's X8_D24 copy: 0).
+void imageFromBottomUp(int w, int h, const std::uint8_t* rgba, const std::uint32_t* depth, int depthShift, Image& out);
+
 // 64-bit FNV-1a of the decoded pixels (colour, then depth bits): the "exact" comparison.
 std::uint64_t colorHash(const Image& im);
 std::uint64_t depthHash(const Image& im);

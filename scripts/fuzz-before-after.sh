@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The fuzzer on the code before and after the agreement fixes, with the same seed and budget:
-# builds this tree with backend_vk/, shaders/ and core/ff_lighting.* as of 563d358 (the commit
-# before the fixes; 5cd2db3 is the first commit with the fuzzer and none of the fixes), runs
-# `lockstep fuzz` on it and on this tree's own build, and sorts both runs' findings into classes
+# builds e1fc85e (the last tree before core/ff and the backend_vk re-cut) with backend_vk/, shaders/
+# and core/ff_lighting.* as of 563d358 (the commit before the fixes; 5cd2db3 is the first commit
+# with the fuzzer and none of the fixes), runs `lockstep fuzz` on it and on this tree's own build, and sorts both runs' findings into classes
 # (scripts/fuzz-classes.py). Usage: scripts/fuzz-before-after.sh [SECONDS] [SEED]   (from the checkout)
 set -euo pipefail
 seconds=${1:-300}
@@ -10,7 +10,7 @@ seed=${2:-1}
 top=$(git rev-parse --show-toplevel)
 work=$(mktemp -d)
 trap 'git -C "$top" worktree remove --force "$work/prefix" >/dev/null 2>&1 || true' EXIT
-git -C "$top" worktree add --detach "$work/prefix" HEAD >/dev/null
+git -C "$top" worktree add --detach "$work/prefix" e1fc85e >/dev/null
 git -C "$work/prefix" checkout 563d358 -- backend_vk shaders core/ff_lighting.h core/ff_lighting.cpp
 cmake -S "$work/prefix" -B "$work/prefix/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCKSTEP_TESTS=OFF -DLOCKSTEP_BENCH=OFF >/dev/null
 cmake --build "$work/prefix/build" --target lockstep -j2 >/dev/null

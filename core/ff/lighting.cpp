@@ -1,8 +1,8 @@
 // core/ff/lighting.cpp — Mesa's fixed-function lighting constants, computed in float in Mesa's order.
 // References (read, not copied): Mesa 22 src/mesa/main/light.c (compute_light_positions,
 // update_modelview_scale, _mesa_update_tnl_spaces), src/mesa/program/prog_statevars.c
-// (STATE_LIGHTPROD, STATE_LIGHTMODEL_SCENECOLOR, STATE_LIGHT_*), src/mesa/math/m_matrix.c
-// (matrix flags, analyse_from_scratch) and src/mesa/main/ffvertex_prog.c (state key).
+// (STATE_LIGHTPROD, STATE_LIGHTMODEL_SCENECOLOR, STATE_LIGHT_*) and src/mesa/main/ffvertex_prog.c
+// (state key). Mesa's matrix flags are modelled once, by core::MesaMatrix (core/mesa_matrix.h).
 #include "core/ff/lighting.h"
 
 #include <algorithm>
@@ -11,94 +11,6 @@
 namespace lockstep::core {
 namespace {
 
-// m_matrix.c flag bits that matter here.
-enum : unsigned {
-    kMatGeneral = 1u << 0,
-    kMatRotation = 1u << 1,
-    kMatTranslation = 1u << 2,
-    kMatScale = 1u << 3,        // uniform or general scale
-    kMatPerspective = 1u << 4,
-    kMatGeneral3D = 1u << 5,
-    kMatDirtyFlags = 1u << 6,   // a loaded / multiplied matrix: analysed from scratch later
-};
-
-float sq(float x) { return x * x; }
-float len2(const float* v) { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; }  // LEN_SQUARED_3FV
-float dot3(const float* a, const float* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-// m_matrix.c analyse_from_scratch, reduced to the geometry flags.
-unsigned analyseFromScratch(const Mat4& mat) {
-    float m[16];
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) m[c * 4 + r] = mat[c][r];
-    auto zero = [](int i) { return 1u << i; };
-    auto one = [](int i) { return 1u << (i + 16); };
-    unsigned mask = 0;
-    for (int i = 0; i < 16; ++i)
-        if (m[i] == 0.0f) mask |= 1u << i;
-    if (m[0] == 1.0f) mask |= one(0);
-    if (m[5] == 1.0f) mask |= one(5);
-    if (m[10] == 1.0f) mask |= one(10);
-    if (m[15] == 1.0f) mask |= one(15);
-    const unsigned noTrx = zero(12) | zero(13) | zero(14);
-    const unsigned identity = one(0) | zero(4) | zero(8) | zero(12) | zero(1) | one(5) | zero(9) | zero(13) |
-                              zero(2) | zero(6) | one(10) | zero(14) | zero(3) | zero(7) | zero(11) | one(15);
-    const unsigned m2dNoRot = zero(4) | zero(8) | zero(1) | zero(9) | zero(2) | zero(6) | one(10) | zero(14) |
-                              zero(3) | zero(7) | zero(11) | one(15);
-    const unsigned m2d = zero(8) | zero(9) | zero(2) | zero(6) | one(10) | zero(14) | zero(3) | zero(7) | zero(11) | one(15);
-    const unsigned m3dNoRot = zero(4) | zero(8) | zero(1) | zero(9) | zero(2) | zero(6) | zero(3) | zero(7) | zero(11) | one(15);
-    const unsigned m3d = zero(3) | zero(7) | zero(11) | one(15);
-    const unsigned persp = zero(4) | zero(12) | zero(1) | zero(13) | zero(2) | zero(6) | zero(3) | zero(7) | zero(15);
-    unsigned flags = 0;
-    if ((mask & noTrx) != noTrx) flags |= kMatTranslation;
-    const float eps2 = sq(1e-6f);
-    if (mask == identity) {
-    } else if ((mask & m2dNoRot) == m2dNoRot) {
-        if ((mask & (one(0) | one(5))) != (one(0) | one(5))) flags |= kMatScale;
-    } else if ((mask & m2d) == m2d) {
-        float mm = m[0] * m[0] + m[1] * m[1], m4m4 = m[4] * m[4] + m[5] * m[5], mm4 = m[0] * m[4] + m[1] * m[5];
-        if (sq(mm - 1.0f) > eps2 || sq(m4m4 - 1.0f) > eps2) flags |= kMatScale;
-        if (sq(mm4) > eps2) flags |= kMatGeneral3D; else flags |= kMatRotation;
-    } else if ((mask & m3dNoRot) == m3dNoRot) {
-        const unsigned noScale = one(0) | one(5) | one(10);
-        if ((mask & noScale) != noScale) flags |= kMatScale;
-    } else if ((mask & m3d) == m3d) {
-        float c1 = len2(m), c2 = len2(m + 4), c3 = len2(m + 8), d1 = dot3(m, m + 4);
-        if (sq(c1 - c2) < eps2 && sq(c1 - c3) < eps2) {
-            if (sq(c1 - 1.0f) > eps2) flags |= kMatScale;
-        } else {
-            flags |= kMatScale;
-        }
-        if (sq(d1) < eps2) {
-            float cp[3] = {m[1] * m[6] - m[2] * m[5], m[2] * m[4] - m[0] * m[6], m[0] * m[5] - m[1] * m[4]};
-            cp[0] -= m[8]; cp[1] -= m[9]; cp[2] -= m[10];
-            if (len2(cp) < eps2) flags |= kMatRotation; else flags |= kMatGeneral3D;
-        } else {
-            flags |= kMatGeneral3D;
-        }
-    } else if ((mask & persp) == persp && m[11] == -1.0f) {
-        flags |= kMatPerspective;
-    } else {
-        flags |= kMatGeneral;
-    }
-    return flags;
-}
-
-// Applies one op to (matrix, flags) the way Mesa's matrix stack tracks them.
-void track(Mat4& m, unsigned& flags, const Op& op) {
-    m = apply(m, op);
-    switch (op.kind) {
-    case OpKind::LoadIdentity: flags = 0; break;
-    case OpKind::Rotate: if (op.v[0] != 0.0) flags |= kMatRotation; break;
-    case OpKind::Translate: flags |= kMatTranslation; break;
-    case OpKind::Scale: flags |= kMatScale; break;
-    case OpKind::Frustum: case OpKind::Perspective: flags |= kMatPerspective; break;
-    case OpKind::Ortho: case OpKind::Ortho2D: flags |= kMatScale | kMatTranslation; break;
-    case OpKind::LoadMatrix: flags = kMatDirtyFlags; break;
-    case OpKind::MultMatrix: case OpKind::LookAt: flags |= kMatDirtyFlags; break;  // gluLookAt = glMultMatrixf + glTranslated
-    }
-}
-
 // Mesa's NORMALIZE_3FV on the xyz of a vec4 (w untouched).
 glm::vec4 normalizeXyz(glm::vec4 v) { return glm::vec4(normalize3(glm::vec3(v)), v.w); }
 
@@ -106,15 +18,72 @@ glm::vec4 prod3(const glm::vec4& light, const glm::vec4& mat) {  // STATE_LIGHTP
     return glm::vec4(light.x * mat.x, light.y * mat.y, light.z * mat.z, mat.w);
 }
 
-}  // namespace
+// One enabled light's constants (compute_light_positions, STATE_LIGHT_*, STATE_LIGHTPROD), in
+// eye space or, when Mesa lights in object space, transformed back by the modelview.
+FFLight lightConstants(const Light& l, const DrawMatrices& dm, bool eyeSpace, const glm::vec3& eyeZ, const Material* const mats[2]) {
+    const EyeLight el = eyeLight(l);
+    FFLight fl{};
+    int kind = 0;
+    const bool positional = el.position.w != 0.0f;
+    const bool spot = l.spotCutoff != 180.0f;
+    const bool attenuated = l.constantAttenuation != 1.0f || l.linearAttenuation != 0.0f || l.quadraticAttenuation != 0.0f;
+    if (positional) kind |= kFFLightPositional;
+    if (spot) kind |= kFFLightSpot;
+    if (attenuated) kind |= kFFLightAttenuated;
+    fl.kind = glm::ivec4(kind, 0, 0, 0);
 
-bool ffLengthPreserving(const Ops& ops) {
-    Mat4 m(1.0f);
-    unsigned flags = 0;
-    for (const Op& op : ops) track(m, flags, op);
-    if (flags & kMatDirtyFlags) flags = analyseFromScratch(m);  // analysed at draw time
-    return (flags & ~(kMatRotation | kMatTranslation)) == 0;
+    // compute_light_positions: _Position.
+    glm::vec4 pos = el.position;
+    if (!eyeSpace) {
+        // TRANSFORM_POINT(inverse modelview, EyePosition); inverse 3x3 = transpose of the normal matrix.
+        // (Only directional lights get here; the translation column meets w = 0.)
+        const glm::mat3& N = dm.normal;
+        const glm::vec4 e = el.position;
+        glm::vec4 o;
+        for (int i = 0; i < 3; ++i) o[i] = N[i][0] * e.x + N[i][1] * e.y + N[i][2] * e.z + 0.0f * e.w;
+        o.w = e.w;
+        pos = o;
+    }
+    if (positional) {
+        const float wInv = 1.0f / pos.w;
+        pos.x *= wInv; pos.y *= wInv; pos.z *= wInv;
+        fl.position = pos;
+    } else {
+        fl.position = normalizeXyz(pos);                       // STATE_LIGHT_POSITION_NORMALIZED
+        glm::vec3 h = normalize3(glm::vec3(pos));              // STATE_LIGHT_HALF_VECTOR
+        h = glm::vec3(h.x + eyeZ.x, h.y + eyeZ.y, h.z + eyeZ.z);
+        fl.halfVector = glm::vec4(normalize3(h), 1.0f);
+    }
+
+    // STATE_LIGHT_SPOT_DIR_NORMALIZED: _NormSpotDirection, _CosCutoff.
+    float cosCutoff = 0.0f;
+    if (spot) {
+        cosCutoff = std::cos(float(double(l.spotCutoff) * M_PI / 180.0));
+        if (cosCutoff < 0.0f) cosCutoff = 0.0f;
+    }
+    // compute_light_positions normalises the stored direction (NORMALIZE_3FV) and then
+    // normalises the result once more; eyeLight() gives the first normalisation. The second
+    // moves a unit vector by an ulp now and then (1 LSB at rare pixels without it).
+    glm::vec3 sd = el.spotDirection;
+    if (eyeSpace) sd = normalize3(sd);
+    if (!eyeSpace) {  // TRANSFORM_NORMAL(dir, modelview), then normalised (directional spots only)
+        const Mat4& m = dm.modelview;
+        sd = normalize3(glm::vec3(sd.x * m[0][0] + sd.y * m[0][1] + sd.z * m[0][2],
+                                  sd.x * m[1][0] + sd.y * m[1][1] + sd.z * m[1][2],
+                                  sd.x * m[2][0] + sd.y * m[2][1] + sd.z * m[2][2]));
+    }
+    fl.spot = glm::vec4(sd, cosCutoff);
+    fl.attenuation = glm::vec4(l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation, l.spotExponent);
+
+    for (int s = 0; s < 2; ++s) {
+        fl.ambient[s] = prod3(l.ambient, mats[s]->ambient);
+        fl.diffuse[s] = prod3(l.diffuse, mats[s]->diffuse);
+        fl.specular[s] = prod3(l.specular, mats[s]->specular);
+    }
+    return fl;
 }
+
+}  // namespace
 
 int ffAlphaRef8(float ref) {
     float c = ref < 0.0f ? 0.0f : (ref > 1.0f ? 1.0f : ref);
@@ -158,10 +127,9 @@ FFUniforms ffUniforms(const Frame& frame, const Draw& draw, const DrawMatrices& 
         if (twoSide) flags |= kFFTwoSide;
         if (lm.localViewer) flags |= kFFLocalViewer;
 
-        // Modelview ops of this draw, for Mesa's matrix-type analysis.
-        Ops ops = frame.view;
-        for (const NodeXform& level : draw.chain) ops.insert(ops.end(), level.ops.begin(), level.ops.end());
-        const bool lengthPreserving = ffLengthPreserving(ops);
+        // Mesa's _math_matrix_is_length_preserving on the modelview at draw time (core::MesaMatrix,
+        // followed call by call in drawMatrices).
+        const bool lengthPreserving = dm.lengthPreserving;
 
         bool anyPositional = false;
         for (const Light& l : frame.lights)
@@ -212,65 +180,7 @@ FFUniforms ffUniforms(const Frame& frame, const Draw& draw, const DrawMatrices& 
         int n = 0;
         for (const Light& l : frame.lights) {
             if (!l.enabled) continue;
-            const EyeLight el = eyeLight(l);
-            FFLight& fl = u.lights[n++];
-            int kind = 0;
-            const bool positional = el.position.w != 0.0f;
-            const bool spot = l.spotCutoff != 180.0f;
-            const bool attenuated = l.constantAttenuation != 1.0f || l.linearAttenuation != 0.0f || l.quadraticAttenuation != 0.0f;
-            if (positional) kind |= kFFLightPositional;
-            if (spot) kind |= kFFLightSpot;
-            if (attenuated) kind |= kFFLightAttenuated;
-            fl.kind = glm::ivec4(kind, 0, 0, 0);
-
-            // compute_light_positions: _Position.
-            glm::vec4 pos = el.position;
-            if (!eyeSpace) {
-                // TRANSFORM_POINT(inverse modelview, EyePosition); inverse 3x3 = transpose of the normal matrix.
-                // (Only directional lights get here; the translation column meets w = 0.)
-                const glm::mat3& N = dm.normal;
-                const glm::vec4 e = el.position;
-                glm::vec4 o;
-                for (int i = 0; i < 3; ++i) o[i] = N[i][0] * e.x + N[i][1] * e.y + N[i][2] * e.z + 0.0f * e.w;
-                o.w = e.w;
-                pos = o;
-            }
-            if (positional) {
-                const float wInv = 1.0f / pos.w;
-                pos.x *= wInv; pos.y *= wInv; pos.z *= wInv;
-                fl.position = pos;
-            } else {
-                fl.position = normalizeXyz(pos);                       // STATE_LIGHT_POSITION_NORMALIZED
-                glm::vec3 h = normalize3(glm::vec3(pos));              // STATE_LIGHT_HALF_VECTOR
-                h = glm::vec3(h.x + eyeZ.x, h.y + eyeZ.y, h.z + eyeZ.z);
-                fl.halfVector = glm::vec4(normalize3(h), 1.0f);
-            }
-
-            // STATE_LIGHT_SPOT_DIR_NORMALIZED: _NormSpotDirection, _CosCutoff.
-            float cosCutoff = 0.0f;
-            if (spot) {
-                cosCutoff = std::cos(float(double(l.spotCutoff) * M_PI / 180.0));
-                if (cosCutoff < 0.0f) cosCutoff = 0.0f;
-            }
-            // compute_light_positions normalises the stored direction (NORMALIZE_3FV) and then
-            // normalises the result once more; eyeLight() gives the first normalisation. The second
-            // moves a unit vector by an ulp now and then (1 LSB at rare pixels without it).
-            glm::vec3 sd = el.spotDirection;
-            if (eyeSpace) sd = normalize3(sd);
-            if (!eyeSpace) {  // TRANSFORM_NORMAL(dir, modelview), then normalised (directional spots only)
-                const Mat4& m = dm.modelview;
-                sd = normalize3(glm::vec3(sd.x * m[0][0] + sd.y * m[0][1] + sd.z * m[0][2],
-                                          sd.x * m[1][0] + sd.y * m[1][1] + sd.z * m[1][2],
-                                          sd.x * m[2][0] + sd.y * m[2][1] + sd.z * m[2][2]));
-            }
-            fl.spot = glm::vec4(sd, cosCutoff);
-            fl.attenuation = glm::vec4(l.constantAttenuation, l.linearAttenuation, l.quadraticAttenuation, l.spotExponent);
-
-            for (int s = 0; s < 2; ++s) {
-                fl.ambient[s] = prod3(l.ambient, mats[s]->ambient);
-                fl.diffuse[s] = prod3(l.diffuse, mats[s]->diffuse);
-                fl.specular[s] = prod3(l.specular, mats[s]->specular);
-            }
+            u.lights[n++] = lightConstants(l, dm, eyeSpace, eyeZ, mats);
         }
         u.flags.y = n;
     }

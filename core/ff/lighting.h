@@ -67,10 +67,6 @@ FFUniforms ffUniforms(const Frame& frame, const Draw& draw);
 // Same, with matrices the caller already has (core::drawMatrices(frame, draw)).
 FFUniforms ffUniforms(const Frame& frame, const Draw& draw, const DrawMatrices& m);
 
-// Mesa's _math_matrix_is_length_preserving for a modelview built by `ops` (flags tracked per op
-// the way m_matrix.c does: rotate/translate keep it, any scale or a non-rigid loaded matrix breaks it).
-bool ffLengthPreserving(const Ops& ops);
-
 // Mesa's 8-bit alpha reference: roundEven(clamp(ref) * 255).
 int ffAlphaRef8(float ref);
 

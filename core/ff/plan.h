@@ -30,6 +30,13 @@ Status checkMesh(const Mesh& mesh);        // array sizes match positions, indic
 Status checkTexture(const Texture& tex);   // non-empty, width * height * 4 bytes
 std::string drawLabel(std::size_t index, const Draw& d);  // "draw 3 'blade'"
 
+// GL's current attributes, used where a mesh has no array: backend_gl issues them before each
+// draw (glNormal3f, glTexCoord2f), backend_vk fills the missing vertex arrays with them. A missing
+// colour array is never read (the shaders take FFUniforms::color, the current colour).
+inline const glm::vec3 kCurrentNormal{0.0f, 0.0f, 1.0f};   // GL's initial normal
+inline const glm::vec2 kCurrentTexcoord{0.0f, 0.0f};       // a defined texcoord for every path
+inline const glm::vec4 kUnreadColor{1.0f, 1.0f, 1.0f, 1.0f};
+
 // What the rasteriser of the target device accepts (Vulkan: VkPhysicalDeviceLimits).
 struct DeviceLimits {
     float maxPointSize = 1.0f;
