@@ -4,6 +4,7 @@ target_link_libraries(lockstep PRIVATE lockstep_core lockstep_gl lockstep_vk CLI
 target_compile_definitions(lockstep PRIVATE LOCKSTEP_VERSION="${PROJECT_VERSION}")
 install(TARGETS lockstep RUNTIME DESTINATION bin)
 target_sources(lockstep PRIVATE cmd_info.cpp cmd_anim.cpp)
+target_sources(lockstep PRIVATE cmd_explain.cpp)
 # The viewer: window-free state (app/viewer, also linked by the tests) and the window (cmd_view.cpp).
 add_library(lockstep_viewer STATIC viewer/camera.cpp viewer/view_state.cpp viewer/script.cpp viewer/split.cpp)
 target_include_directories(lockstep_viewer PUBLIC ${PROJECT_SOURCE_DIR})

@@ -81,3 +81,9 @@ add_executable(lockstep_conform_unit_tests test_conform_unit.cpp ${PROJECT_SOURC
   ${PROJECT_SOURCE_DIR}/app/conform_shard.cpp ${PROJECT_SOURCE_DIR}/app/report.cpp)
 target_link_libraries(lockstep_conform_unit_tests PRIVATE lockstep_core nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(lockstep_conform_unit_tests DISCOVERY_TIMEOUT 60)
+# docs/seed-to-code.md against ../shared/SEED.md (skipped when SEED.md is not beside the checkout).
+add_test(NAME seed_to_code COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_seed_to_code.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(seed_to_code PROPERTIES SKIP_RETURN_CODE 77)
+# `lockstep explain CASE`: the manual's section, real GL calls, the Vulkan mechanisms, the agreement; bad input exits 2.
+add_test(NAME explain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_explain.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/explain ${PROJECT_SOURCE_DIR})
+set_tests_properties(explain PROPERTIES ENVIRONMENT "${_env}")
