@@ -16,6 +16,35 @@
 // normalize/rescale, shininess zero, vertex colours, texturing. The light loop is unrolled by hand
 // (one call per light, guarded by a constant), so llvmpipe runs straight-line code instead of every
 // branch under a mask. backend_vk builds the key from the same FFUniforms the shader reads.
+//
+// ---- The lighting equation this program computes, and where each term is ----------------------
+// GL 2.1 (spec 2.14.1; the manual's I = Ia*Ka + Id*Kd*max(cos theta, 0) + Is*Ks*max(cos delta, 0)^p,
+// SEED.md §3, with GL's emission, global ambient, attenuation and spot terms added), per vertex:
+//
+//   c = e_cm + a_cm*a_cs                                            u.sceneColor[side]: col0 / bfc0 start in main()
+//     + sum_i  att_i * spot_i * ( a_cm*a_cli                        u.lights[i].ambient[side]  (shade(): l.x * ...)
+//                               + max(n.VP_i, 0) * d_cm*d_cli        lit(d).y * u.lights[i].diffuse[side]
+//                               + f_i * max(n.h_i, 0)^s_rm * s_cm*s_cli )   lit(d).z * u.lights[i].specular[side]
+//   alpha = d_cm.a (u.sceneColor[side].a, kept as alpha0 / alpha1);  c clamped to [0, 1] (front / back)
+//
+//   the products a_cm*a_cli, d_cm*d_cli, s_cm*s_cli and e_cm + a_cm*a_cs are computed on the CPU in
+//       float, as Mesa's STATE_LIGHTPROD / STATE_LIGHTMODEL_SCENECOLOR are (core/ff_lighting.cpp);
+//   n     get_transformed_normal in main(): dp3 with u.normalRows (inverse transpose of the
+//         modelview; skipped when kEye is false and Mesa lights in object space), then normalize3
+//         (GL_NORMALIZE, kNorm) or * u.params.z (kResc);
+//   VP_i  light(): positional: P - eye (SUB), dp3 (DP3), inversesqrt (RSQ), * (MUL) = normalize;
+//         directional: u.lights[i].position.xyz, normalised on the CPU;
+//   h_i   light() halfv: normalize3(VP - normalize3(eye)) with a local viewer (kLocal); else the
+//         CPU's u.lights[i].halfVector for a directional light, normalize3(VP + (0,0,1)) for a positional one;
+//   n.VP_i, n.h_i  dots.x = dp3(n, VP), dots.y = dp3(n, halfv); dots.w = s_rm (u.params.x);
+//   max(., 0), f_i, ^s_rm  lit() (OPCODE_LIT): y = max(n.VP, 0); z = 0 when n.VP <= 0 (f_i = 0),
+//         else pow(max(n.h, 0), s_rm); with every shininess 0 (kShinZero) z = (n.VP > 0);
+//   spot_i  light(): (cos cutoff < -VP.s ? 1 : 0) * pow(|-VP.s|, s_exp)   (u.lights[i].spot, attenuation.w);
+//   att_i   light(): 1 / dp3((k_c, k_l, k_q), (1, d, d*d)) with d = sqrt(VP.VP) (attenuation.xyz);
+//   att_i * spot_i  shade(): lit(d) * att scales the ambient (l.x), diffuse (l.y) and specular (l.z) weights;
+//   back side (kTwo)  shade(side 1): -dots.xywz negates n.VP and n.h (normal -n) and moves the
+//         negated back shininess (dots.z = -u.params.y) into w; back products [1].
+// The same equation written plainly, without Mesa's order of operations: shaders/ff_textbook.vert.
 #extension GL_GOOGLE_include_directive : require
 #include "ff_common.glsl"
 
