@@ -201,6 +201,10 @@ std::vector<SectionUse> manualSections(const core::io::Case& c, bool& known) {
         blend = blend || d.state.blend;
         alpha = alpha || d.state.alphaTest;
     }
+    if (f.draws.empty()) {  // a clear-only case
+        add(4, "glClearColor" + vec(f.clearColor) + ", glClearDepth(" + num(f.clearDepth) + "), glClear: the frame draws nothing");
+        return out;
+    }
     std::string why;
     for (const std::string& m : modes) why += (why.empty() ? "" : ", ") + m;
     why += " submitted by";
@@ -438,7 +442,8 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
         if (mode == core::Prim::Quads || mode == core::Prim::QuadStrip || mode == core::Prim::Polygon)
             out.add("Edge flags", "GL draws a split quad or polygon in GL_LINE / GL_POINT mode as its own edges and vertices, not the diagonals",
                     "Vulkan has no edge flags: the FF_EDGE_FLAGS variant gives each triangle its own corners (a one-hot corner coordinate) "
-                    "and its internal-edge mask; ff.frag discards the fragments of split diagonals (spec constant 33 kEdgePass)",
+                    "and its internal-edge mask; ff.frag discards line fragments along split diagonals (GL_LINE) and repeated corners "
+                    "(GL_POINT); spec constant 33 kEdgePass",
                     "backend_vk/vk_topology.cpp (internalEdges), shaders/ff.frag, docs/design-notes.md", who);
     }
     if (st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint)
@@ -740,7 +745,6 @@ int run(const ExplainArgs& args) {
     if (std::filesystem::is_directory(file, ec)) return fail(kBadInput, file + ": is a folder; explain takes one case file");
     core::io::Case c;
     if (core::Status s = core::io::loadCase(file, c); !s) return fail(kBadInput, s.message());
-    if (c.frame.draws.empty()) return fail(kBadInput, file + ": the case has no draws, so there is nothing to explain");
 
     std::string exFile = args.expectations;
     if (exFile.empty()) {

@@ -62,6 +62,13 @@ if run alpha_md 0 explain "$cases/transparency/two_pass_alpha_test.json" --forma
     '^- result: \*\*pass\*\*'
 fi
 
+# A case that only clears (§4): no draws, the render pass clear, exact.
+if run clear 0 explain "$cases/buffers/clear_yellow.json"; then
+  has clear '^section  §4 Buffers' '^  glClearColor\(1, 1, 0, 1\)' '^  glClear\(GL_COLOR_BUFFER_BIT \| GL_DEPTH_BUFFER_BIT\)' \
+    'VkRenderPassBeginInfo.pClearValues' 'vkCmdBeginRenderPass\(' '^result   pass'
+  lacks clear 'Per-vertex lighting'
+fi
+
 # A case name instead of a path, and the EGL driver.
 if run by_name 0 explain primitives/lines_width_3 --gl-driver egl; then
   has by_name '^case     primitives/lines_width_3' 'egl \|' 'glLineWidth\(3\)' 'VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT' '^result   pass'
