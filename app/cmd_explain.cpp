@@ -28,7 +28,7 @@
 #include "app/commands.h"
 #include "backend_gl/gl_backend.h"
 #include "backend_vk/vk_backend.h"
-#include "core/ff_lighting.h"
+#include "core/ff/lighting.h"
 #include "core/image.h"
 #include "core/io/case_file.h"
 #include "core/trace.h"
@@ -262,7 +262,7 @@ void frameFeatures(const core::Frame& f, Features& out) {
     out.add("Clip space and depth", "GL's clip z in [-w, w], window z = z_nd * (far - near) / 2 + (near + far) / 2",
             "VK_EXT_depth_clip_control: VkPipelineViewportDepthClipControlCreateInfoEXT.negativeOneToOne = VK_TRUE in every pipeline, so "
             "Vulkan takes GL's clip z and GL's window-z formula; depth is D24_UNORM_S8_UINT on both sides",
-            "backend_vk/vk_backend.cpp (device set-up, pipeline()), docs/design-notes.md#depth");
+            "backend_vk/vk_context.cpp, backend_vk/vk_pipeline.cpp, docs/design-notes.md#depth");
     const core::Viewport v = f.effectiveViewport();
     out.add("Viewport and orientation",
             "glViewport(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.width) + ", " + std::to_string(v.height) +
@@ -270,10 +270,10 @@ void frameFeatures(const core::Frame& f, Features& out) {
             "vkCmdSetViewport with the same rectangle and a positive height (memory row 0 = GL's bottom row, read back flipped like "
             "glReadPixels), minDepth/maxDepth = glDepthRange; the positive height mirrors the winding, so GL_CCW becomes "
             "VK_FRONT_FACE_CLOCKWISE",
-            "backend_vk/vk_backend.cpp (drawFrame, pipeline())");
+            "core/ff/plan.cpp (planDraw), backend_vk/vk_pipeline.cpp");
     out.add("Clear", "glClearColor" + vec(f.clearColor) + ", glClearDepth(" + num(f.clearDepth) + "), glClear(COLOR | DEPTH)",
             "the render pass clears: VkRenderPassBeginInfo.pClearValues (colour as floats, depth as the D24 value GL's clear stores)",
-            "backend_vk/vk_backend.cpp (drawFrame)");
+            "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record)");
     if (!f.projection.empty() || !f.view.empty()) {
         std::string ops;
         for (const core::Op& op : f.projection) ops += (ops.empty() ? "" : ", ") + std::string(core::opName(op.kind));
@@ -287,7 +287,7 @@ void frameFeatures(const core::Frame& f, Features& out) {
         out.add("Texture matrix", "glMatrixMode(GL_TEXTURE) + " + std::to_string(f.textureMatrix.size()) + " op(s)",
                 "u.texMatrix in the uniform block and specialisation constant 21 (kTexMatrix) in ff.vert: the texture coordinate goes "
                 "through MUL + 3 MAD like the position",
-                "shaders/ff.vert, core/ff_lighting.cpp");
+                "shaders/ff.vert, core/ff/lighting.cpp");
     int lit = 0;
     for (const core::Draw& d : f.draws) lit += d.state.lighting;
     if (lit == 0) return;
@@ -306,7 +306,7 @@ void frameFeatures(const core::Frame& f, Features& out) {
             "core::eyeLight transforms each position as glLightfv does; core::ffUniforms precomputes Mesa's constants (light x material "
             "products, half vectors, cos cutoff) in float; ff.vert runs one unrolled light() call per enabled light, its kind "
             "(positional / spot / attenuated) a specialisation constant (ids 3-11)",
-            "core/ff_lighting.cpp, shaders/ff.vert");
+            "core/ff/lighting.cpp, shaders/ff.vert");
     if (f.lightModel.localViewer)
         out.add("Local viewer", "glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE)",
                 "specialisation constant 14 (kLocal): H = normalize(L - normalize(eye position)) per vertex, instead of L + (0, 0, 1)",
@@ -343,7 +343,7 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
             "the mesh is uploaded once into device buffers (positions, normals, colours, texcoords, 32-bit indices) and drawn with "
             "vkCmdBindVertexBuffers + vkCmdBindIndexBuffer + vkCmdDrawIndexed, whatever GL's path; the path only decides how quads "
             "are split",
-            "backend_vk/vk_backend.cpp (ensureMesh, drawFrame)", who);
+            "backend_vk/vk_backend.cpp (ensureMesh, record)", who);
     const bool readsColour = !(d.texture && d.texEnv == core::TexEnv::Replace) && (st.lighting || !m.colors.empty());
     switch (mode) {
     case core::Prim::Quads:
@@ -364,24 +364,24 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
         out.add(strip ? "Quad strip split" : "Quad split", std::string(strip ? "GL_QUAD_STRIP" : "GL_QUADS") + " (GL defines no diagonal)",
                 "Vulkan has no quads: backend_vk rewrites them as a triangle list split the way llvmpipe splits them for this "
                 "submission: " + rule + "; the provoking vertex stays last",
-                "backend_vk/vk_topology.cpp, DESIGN.md (GL_QUADS has no defined diagonal)", who);
+                "core/ff/primitives.cpp, DESIGN.md (GL_QUADS has no defined diagonal)", who);
         break;
     }
     case core::Prim::Polygon:
         out.add("Polygon", "GL_POLYGON (provoking vertex: the first)",
                 "a triangle list (i+1, i+2, 0), so vertex 0 is last in every triangle and VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT "
                 "picks it",
-                "backend_vk/vk_topology.cpp", who);
+                "core/ff/primitives.cpp", who);
         break;
     case core::Prim::LineLoop:
         out.add("Line loop", "GL_LINE_LOOP", "VK_PRIMITIVE_TOPOLOGY_LINE_LIST with the pairs (i, i+1) and the closing (n-1, 0)",
-                "backend_vk/vk_topology.cpp", who);
+                "core/ff/primitives.cpp", who);
         break;
     default: {
         static const char* const native[] = {"POINT_LIST", "LINE_LIST", "", "LINE_STRIP", "TRIANGLE_LIST", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
         const std::string topo = std::string("VK_PRIMITIVE_TOPOLOGY_") + native[int(mode)];
         out.add("Topology", core::primName(mode), topo + ": the same topology, so lavapipe decomposes it with the gallium code llvmpipe uses",
-                "backend_vk/vk_topology.cpp", who);
+                "core/ff/primitives.cpp", who);
     }
     }
 
@@ -390,7 +390,7 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
         out.add("Flat shading", "glShadeModel(GL_FLAT): the primitive takes its last vertex's colour (the first for GL_POLYGON)",
                 "VK_EXT_provoking_vertex: VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT in every pipeline, and the FF_FLAT shader variant "
                 "(flat varyings)",
-                "backend_vk/vk_backend.cpp (pipeline()), shaders/ff.vert, shaders/ff.frag", who);
+                "backend_vk/vk_pipeline.cpp, shaders/ff.vert, shaders/ff.frag", who);
 
     // Lines and points
     const bool lineRaster = isLineMode(mode) || (unfilled && (st.polygonFront == core::PolygonMode::Line || st.polygonBack == core::PolygonMode::Line));
@@ -401,17 +401,17 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
         out.add("Lines", "glLineWidth(" + num(st.lineWidth) + ")",
                 "VK_EXT_line_rasterization: VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT (lavapipe's default is rectangular lines), "
                 "VkPipelineRasterizationStateCreateInfo.lineWidth = " + num(st.lineWidth),
-                "backend_vk/vk_backend.cpp (pipeline())", who);
+                "backend_vk/vk_pipeline.cpp", who);
         if (isLineMode(mode) && st.lineWidth > 1.0f && !covers)
             out.add("Wide lines past the viewport", "a wide line reaches past a glViewport smaller than the target (GL does not scissor)",
                     "the draw is recorded under a Vulkan viewport 2^k times GL's around the same centre; the FF_CLIP_VIEWPORT variant of "
                     "ff.vert scales x, y by 2^-k (exact) and clips at GL's view volume with four gl_ClipDistance",
-                    "backend_vk/vk_backend.cpp (drawFrame), shaders/ff.vert", who);
+                    "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record), shaders/ff.vert", who);
         else if (isLineMode(mode) && anyOutsideClipVolume(m, u))
             out.add("Clipped lines", "a line GL clips against its view volume",
                     "FF_CLIP_VIEWPORT variant of ff.vert: gl_ClipDistance at GL's view volume (w - x, w + x, w - y, w + y), so the "
                     "clipped endpoints are GL's and not lavapipe's guard-band ones",
-                    "backend_vk/vk_backend.cpp (drawFrame), shaders/ff.vert", who);
+                    "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record), shaders/ff.vert", who);
     }
     if (pointRaster) {
         out.add("Points", "glPointSize(" + num(st.pointSize) + "): legacy GL points (integer size " + std::to_string(core::ffLegacyPointSize(st.pointSize)) +
@@ -427,7 +427,7 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
             out.add("Wide points past the viewport", "a wide point reaches past a glViewport smaller than the target",
                     "recorded under a Vulkan viewport covering GL's viewport and the target (u.rasterViewport), which legacyPoint() "
                     "places the square through",
-                    "backend_vk/vk_backend.cpp (drawFrame), shaders/ff.vert", who);
+                    "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record), shaders/ff.vert", who);
     }
 
     // Polygon mode, edge flags, offset
@@ -438,13 +438,13 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
                  " with the back faces culled, then VK_POLYGON_MODE_" + polygonModeName(st.polygonBack) + " with the front faces culled";
         out.add("Polygon mode", std::string("glPolygonMode(GL_FRONT, GL_") + polygonModeName(st.polygonFront) + "), glPolygonMode(GL_BACK, GL_" +
                                     polygonModeName(st.polygonBack) + ")",
-                vk, "backend_vk/vk_backend.cpp (drawFrame)", who);
+                vk, "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record)", who);
         if (mode == core::Prim::Quads || mode == core::Prim::QuadStrip || mode == core::Prim::Polygon)
             out.add("Edge flags", "GL draws a split quad or polygon in GL_LINE / GL_POINT mode as its own edges and vertices, not the diagonals",
                     "Vulkan has no edge flags: the FF_EDGE_FLAGS variant gives each triangle its own corners (a one-hot corner coordinate) "
                     "and its internal-edge mask; ff.frag discards line fragments along split diagonals (GL_LINE) and repeated corners "
                     "(GL_POINT); spec constant 33 kEdgePass",
-                    "backend_vk/vk_topology.cpp (internalEdges), shaders/ff.frag, docs/design-notes.md", who);
+                    "core/ff/primitives.cpp (internalEdges), shaders/ff.frag, docs/design-notes.md", who);
     }
     if (st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint)
         out.add("Polygon offset",
@@ -452,7 +452,7 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
                     "), glPolygonOffset(" + num(st.polygonOffsetFactor) + ", " + num(st.polygonOffsetUnits) + ")",
                 "depthBiasEnable in the pipeline and vkCmdSetDepthBias(units, 0, factor) per draw, following llvmpipe (which offsets "
                 "every filled triangle once any of the three enables is on)",
-                "backend_vk/vk_backend.cpp (drawFrame)", who);
+                "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record)", who);
 
     // Fixed state
     if (st.cull != core::CullMode::None || st.frontFace == core::FrontFace::CW)
@@ -460,19 +460,19 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
                 std::string("cullMode = ") + vkCullName(st.cull) + ", frontFace = " +
                     (st.frontFace == core::FrontFace::CCW ? "VK_FRONT_FACE_CLOCKWISE" : "VK_FRONT_FACE_COUNTER_CLOCKWISE") +
                     " (the positive viewport height mirrors the winding)",
-                "backend_vk/vk_backend.cpp (pipeline())", who);
+                "backend_vk/vk_pipeline.cpp", who);
     if (!st.depthTest || st.depthFunc != core::CompareFunc::Less || !st.depthMask)
         out.add("Depth test", std::string(st.depthTest ? "glEnable" : "glDisable") + "(GL_DEPTH_TEST), glDepthFunc(" + core::compareFuncName(st.depthFunc) +
                                   "), glDepthMask(" + (st.depthMask ? "GL_TRUE" : "GL_FALSE") + ")",
                 std::string("VkPipelineDepthStencilStateCreateInfo: depthTestEnable ") + (st.depthTest ? "TRUE" : "FALSE") + ", depthCompareOp " +
                     vkCompareName(st.depthTest ? st.depthFunc : core::CompareFunc::Always) + ", depthWriteEnable " +
                     (st.depthTest && st.depthMask ? "TRUE" : "FALSE") + (st.depthTest ? "" : " (GL writes no depth with the test off)"),
-                "backend_vk/vk_backend.cpp (pipeline())", who);
+                "backend_vk/vk_pipeline.cpp", who);
     if (st.blend)
         out.add("Blending", std::string("glEnable(GL_BLEND), glBlendFunc(GL_") + blendName(st.blendSrc) + ", GL_" + blendName(st.blendDst) + ")",
                 std::string("VkPipelineColorBlendAttachmentState: blendEnable, VK_BLEND_FACTOR_") + blendName(st.blendSrc) + " / VK_BLEND_FACTOR_" +
                     blendName(st.blendDst) + " for colour and alpha, VK_BLEND_OP_ADD",
-                "backend_vk/vk_backend.cpp (pipeline())", who);
+                "backend_vk/vk_pipeline.cpp", who);
     if (st.alphaTest)
         out.add("Alpha test", std::string("glEnable(GL_ALPHA_TEST), glAlphaFunc(") + core::compareFuncName(st.alphaFunc) + ", " + num(st.alphaRef) + ")",
                 "Vulkan has no alpha test: ff.frag compares roundEven(clamp(alpha) * 255) with the 8-bit reference (" +
@@ -491,7 +491,7 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
                                            vec(d.front.specular) + ", emission " + vec(d.front.emission) + ", shininess " + num(d.front.shininess),
                 "ff.vert replays Mesa's fixed-function vertex program (ffvertex_prog.c) instruction by instruction, `precise`, no FMA; "
                 "the state key is specialisation constants: " + key,
-                "shaders/ff.vert, core/ff_lighting.cpp, docs/design-notes.md", who);
+                "shaders/ff.vert, core/ff/lighting.cpp, docs/design-notes.md", who);
         if (st.normalize || st.rescaleNormal)
             out.add("Normals", st.normalize ? "glEnable(GL_NORMALIZE)" : "glEnable(GL_RESCALE_NORMAL)",
                     st.normalize ? "specialisation constant 15 (kNorm): n * inversesqrt(dp3(n, n)) in ff.vert"
@@ -525,7 +525,7 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
     out.add("Pipeline per state", "the state calls above, set one by one on GL's state machine",
             "one VkPipeline per distinct state key (topology, cull, depth, blend, polygon mode, line width, depth bias, interface variant, "
             "specialisation constants), created lazily and cached, as Mesa compiles one program per fixed-function key",
-            "backend_vk/vk_backend.cpp (pipeline(), specFor), docs/design-notes.md", who);
+            "core/ff/plan.cpp (keyFor), backend_vk/vk_pipeline.cpp, docs/design-notes.md", who);
 }
 
 // --- listing calls ----------------------------------------------------------------------------

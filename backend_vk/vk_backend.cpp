@@ -135,7 +135,7 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     core::TracePhaseScope setup(vk.trace(), core::TracePhase::Setup);
     LOCKSTEP_TRY(ctx.create(vk, opt.validation, opt.deviceHint));
     LOCKSTEP_TRY(res.create(vk, ctx));
-    LOCKSTEP_TRY(pipes.create(vk, ctx));
+    LOCKSTEP_TRY(pipes.create(vk, ctx, opt.textbookShader ? shaders::ShaderKind::Textbook : shaders::ShaderKind::Exact));
     // The set-0 descriptor: one dynamic uniform buffer, written when the buffer is (re)created.
     VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};

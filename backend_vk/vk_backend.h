@@ -27,6 +27,7 @@ struct VkOptions {
     bool validation = false;  // enable VK_LAYER_KHRONOS_validation + a debug messenger
     std::string deviceHint;   // substring of VkPhysicalDeviceProperties::deviceName; "" prefers llvmpipe
     core::Trace* trace = nullptr;  // when set, the set-up's calls are traced too (phase Setup)
+    bool textbookShader = false;   // ff_textbook.vert instead of ff.vert (`--shader textbook`: the lesson, not exact)
 };
 
 class VkBackend : public core::Backend {

@@ -135,12 +135,12 @@ PipelineKey pipelineKey(const core::ff::DrawPlan& plan, const core::ff::RasterPa
     return key;
 }
 
-Status VkPipelines::create(Vk& vk, const VkContext& ctx) {
+Status VkPipelines::create(Vk& vk, const VkContext& ctx, shaders::ShaderKind kind) {
     vk_ = &vk;
     ctx_ = &ctx;
     LOCKSTEP_TRY(createRenderPass());
     LOCKSTEP_TRY(createLayouts());
-    return createModules();
+    return createModules(kind);
 }
 
 // Clear colour + depth, store both, end in transfer-source layout (for the readback copies).
@@ -221,7 +221,7 @@ Status VkPipelines::createLayouts() {
 }
 
 // Every interface variant of ff.vert and ff.frag, and the FF_CLIP_VIEWPORT ones of ff.vert.
-Status VkPipelines::createModules() {
+Status VkPipelines::createModules(shaders::ShaderKind kind) {
     Vk& vk = *vk_;
     auto module = [&](shaders::SpirvBlob blob, VkShaderModule& out) -> Status {
         VkShaderModuleCreateInfo smi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -231,10 +231,10 @@ Status VkPipelines::createModules() {
         return {};
     };
     for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) {
-        LOCKSTEP_TRY(module(shaders::ffVertSpirv(v), vert_[v]));
+        LOCKSTEP_TRY(module(shaders::ffVertSpirv(v, kind), vert_[v]));
         LOCKSTEP_TRY(module(shaders::ffFragSpirv(v), frag_[v]));
     }
-    for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v), vertClip_[v]));
+    for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v, kind), vertClip_[v]));
     return {};
 }
 

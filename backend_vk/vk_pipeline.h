@@ -47,7 +47,8 @@ public:
     VkDescriptorSetLayout textureSetLayout = VK_NULL_HANDLE;  // set 1: the combined image sampler
     VkPipelineLayout layout = VK_NULL_HANDLE;
 
-    core::Status create(Vk& vk, const VkContext& ctx);
+    // `kind`: the vertex stage, ff.vert (exact) or ff_textbook.vert.
+    core::Status create(Vk& vk, const VkContext& ctx, shaders::ShaderKind kind = shaders::ShaderKind::Exact);
     void destroy();
     // The cached pipeline of `key`, created when new.
     core::Status get(const PipelineKey& key, VkPipeline& out);
@@ -55,7 +56,7 @@ public:
 private:
     core::Status createRenderPass();
     core::Status createLayouts();
-    core::Status createModules();
+    core::Status createModules(shaders::ShaderKind kind);
 
     Vk* vk_ = nullptr;
     const VkContext* ctx_ = nullptr;

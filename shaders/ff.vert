@@ -28,7 +28,7 @@
 //   alpha = d_cm.a (u.sceneColor[side].a, kept as alpha0 / alpha1);  c clamped to [0, 1] (front / back)
 //
 //   the products a_cm*a_cli, d_cm*d_cli, s_cm*s_cli and e_cm + a_cm*a_cs are computed on the CPU in
-//       float, as Mesa's STATE_LIGHTPROD / STATE_LIGHTMODEL_SCENECOLOR are (core/ff_lighting.cpp);
+//       float, as Mesa's STATE_LIGHTPROD / STATE_LIGHTMODEL_SCENECOLOR are (core/ff/lighting.cpp);
 //   n     get_transformed_normal in main(): dp3 with u.normalRows (inverse transpose of the
 //         modelview; skipped when kEye is false and Mesa lights in object space), then normalize3
 //         (GL_NORMALIZE, kNorm) or * u.params.z (kResc);

@@ -7,15 +7,15 @@
 // Mesa's order of operations.
 //
 // Interface: the same inputs, outputs, uniform block (ff_common.glsl) and specialisation
-// constants (ids 0, 2-18, 21-23) as ff.vert, and the same build-time variants (FF_FLAT,
+// constants (FF_SPEC_* of core/ff/shader_interface.h) as ff.vert, and the same build-time variants (FF_FLAT,
 // FF_TWO_SIDE, FF_TEXTURED, FF_EDGE_FLAGS, FF_CLIP_VIEWPORT), so a pipeline can take either
 // module. The uniforms are ff.vert's: light x material products and the scene colour come
-// precomputed (core/ff_lighting.cpp), and when Mesa lights in object space (kEye false: only
+// precomputed (core/ff/lighting.cpp), and when Mesa lights in object space (kEye false: only
 // directional lights, no local viewer, a length-preserving modelview) the light and spot
 // directions arrive in object space; this shader turns them back into eye space and always
 // lights in eye space, as the specification describes.
 //
-// Not wired into backend_vk (the lead adds `--shader textbook`).
+// Selected with `--shader textbook` (render, conform, agreement): VkOptions::shader.
 //
 // The equation, per vertex, for the front colour (the back one uses -n and the back material):
 //
@@ -59,27 +59,27 @@ layout(location = 4) flat out uint vInternal;
 
 // The same constants as ff.vert (backend_vk fills them from FFUniforms). kPositionForm only
 // chooses ff.vert's instruction order; here the position is simply mvp * v.
-layout(constant_id = 0) const int kPositionForm = 0;
-layout(constant_id = 2) const bool kLit = false;          // GL_LIGHTING
-layout(constant_id = 3) const int kNumLights = 0;         // enabled lights, compacted
-layout(constant_id = 4) const int kKind0 = 0;             // FFLight::kind.x of light slot 0 ..
-layout(constant_id = 5) const int kKind1 = 0;
-layout(constant_id = 6) const int kKind2 = 0;
-layout(constant_id = 7) const int kKind3 = 0;
-layout(constant_id = 8) const int kKind4 = 0;
-layout(constant_id = 9) const int kKind5 = 0;
-layout(constant_id = 10) const int kKind6 = 0;
-layout(constant_id = 11) const int kKind7 = 0;            // .. slot 7
-layout(constant_id = 12) const bool kEye = false;          // the constants are in eye space (else object space)
-layout(constant_id = 13) const bool kTwo = false;          // GL_LIGHT_MODEL_TWO_SIDE
-layout(constant_id = 14) const bool kLocal = false;        // GL_LIGHT_MODEL_LOCAL_VIEWER
-layout(constant_id = 15) const bool kNorm = false;         // GL_NORMALIZE
-layout(constant_id = 16) const bool kResc = false;         // scale normals by u.params.z (GL_RESCALE_NORMAL)
-layout(constant_id = 17) const bool kShinZero = false;     // every shininess is 0 (unused: pow(x, 0) = 1 is written out)
-layout(constant_id = 18) const bool kVertColor = false;    // lighting off: per-vertex colours
-layout(constant_id = 21) const bool kTexMatrix = false;    // the texture matrix is not identity
-layout(constant_id = 22) const int kPointSize = 0;         // > 0: a legacy GL point of this integer size
-layout(constant_id = 23) const bool kPolygonPoints = false; // the points are glPolygonMode(GL_POINT) vertices
+layout(constant_id = FF_SPEC_POSITION_FORM) const int kPositionForm = 0;
+layout(constant_id = FF_SPEC_LIT) const bool kLit = false;          // GL_LIGHTING
+layout(constant_id = FF_SPEC_NUM_LIGHTS) const int kNumLights = 0;         // enabled lights, compacted
+layout(constant_id = FF_SPEC_KIND0 + 0) const int kKind0 = 0;             // FFLight::kind.x of light slot 0 ..
+layout(constant_id = FF_SPEC_KIND0 + 1) const int kKind1 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 2) const int kKind2 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 3) const int kKind3 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 4) const int kKind4 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 5) const int kKind5 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 6) const int kKind6 = 0;
+layout(constant_id = FF_SPEC_KIND0 + 7) const int kKind7 = 0;            // .. slot 7
+layout(constant_id = FF_SPEC_EYE) const bool kEye = false;          // the constants are in eye space (else object space)
+layout(constant_id = FF_SPEC_TWO_SIDE) const bool kTwo = false;          // GL_LIGHT_MODEL_TWO_SIDE
+layout(constant_id = FF_SPEC_LOCAL_VIEWER) const bool kLocal = false;        // GL_LIGHT_MODEL_LOCAL_VIEWER
+layout(constant_id = FF_SPEC_NORMALIZE) const bool kNorm = false;         // GL_NORMALIZE
+layout(constant_id = FF_SPEC_RESCALE) const bool kResc = false;         // scale normals by u.params.z (GL_RESCALE_NORMAL)
+layout(constant_id = FF_SPEC_SHININESS_ZERO) const bool kShinZero = false;     // every shininess is 0 (unused: pow(x, 0) = 1 is written out)
+layout(constant_id = FF_SPEC_VERTEX_COLOR) const bool kVertColor = false;    // lighting off: per-vertex colours
+layout(constant_id = FF_SPEC_TEX_MATRIX) const bool kTexMatrix = false;    // the texture matrix is not identity
+layout(constant_id = FF_SPEC_POINT_SIZE) const int kPointSize = 0;         // > 0: a legacy GL point of this integer size
+layout(constant_id = FF_SPEC_POLYGON_POINTS) const bool kPolygonPoints = false; // the points are glPolygonMode(GL_POINT) vertices
 
 #ifdef FF_CLIP_VIEWPORT
 out gl_PerVertex { vec4 gl_Position; float gl_PointSize; float gl_ClipDistance[4]; };

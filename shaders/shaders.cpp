@@ -3,74 +3,31 @@
 
 #include <iterator>
 
-#include "ff_frag_0.h"
-#include "ff_frag_1.h"
-#include "ff_frag_2.h"
-#include "ff_frag_3.h"
-#include "ff_frag_4.h"
-#include "ff_frag_5.h"
-#include "ff_frag_6.h"
-#include "ff_frag_7.h"
-#include "ff_frag_8.h"
-#include "ff_frag_9.h"
-#include "ff_frag_10.h"
-#include "ff_frag_11.h"
-#include "ff_frag_12.h"
-#include "ff_frag_13.h"
-#include "ff_frag_14.h"
-#include "ff_frag_15.h"
-#include "ff_vert_0.h"
-#include "ff_vert_1.h"
-#include "ff_vert_2.h"
-#include "ff_vert_3.h"
-#include "ff_vert_4.h"
-#include "ff_vert_5.h"
-#include "ff_vert_6.h"
-#include "ff_vert_7.h"
-#include "ff_vert_8.h"
-#include "ff_vert_9.h"
-#include "ff_vert_10.h"
-#include "ff_vert_11.h"
-#include "ff_vert_12.h"
-#include "ff_vert_13.h"
-#include "ff_vert_14.h"
-#include "ff_vert_15.h"
-#include "ff_vert_clip_0.h"
-#include "ff_vert_clip_1.h"
-#include "ff_vert_clip_2.h"
-#include "ff_vert_clip_3.h"
-#include "ff_vert_clip_4.h"
-#include "ff_vert_clip_5.h"
-#include "ff_vert_clip_6.h"
-#include "ff_vert_clip_7.h"
+#include "ff_spirv_all.h"  // every header shaders/CMakeLists.txt generates
 
 namespace lockstep::shaders {
 
 #define LOCKSTEP_BLOB(n) SpirvBlob{n, std::size(n)}
+#define LOCKSTEP_8(p) LOCKSTEP_BLOB(p##_0), LOCKSTEP_BLOB(p##_1), LOCKSTEP_BLOB(p##_2), LOCKSTEP_BLOB(p##_3), \
+                      LOCKSTEP_BLOB(p##_4), LOCKSTEP_BLOB(p##_5), LOCKSTEP_BLOB(p##_6), LOCKSTEP_BLOB(p##_7)
+#define LOCKSTEP_16(p) LOCKSTEP_8(p), LOCKSTEP_BLOB(p##_8), LOCKSTEP_BLOB(p##_9), LOCKSTEP_BLOB(p##_10), LOCKSTEP_BLOB(p##_11), \
+                       LOCKSTEP_BLOB(p##_12), LOCKSTEP_BLOB(p##_13), LOCKSTEP_BLOB(p##_14), LOCKSTEP_BLOB(p##_15)
 
-SpirvBlob ffVertSpirv(unsigned variant) {
-    static const SpirvBlob blobs[kFFVariantCount] = {
-        LOCKSTEP_BLOB(ff_vert_0), LOCKSTEP_BLOB(ff_vert_1), LOCKSTEP_BLOB(ff_vert_2), LOCKSTEP_BLOB(ff_vert_3),
-        LOCKSTEP_BLOB(ff_vert_4), LOCKSTEP_BLOB(ff_vert_5), LOCKSTEP_BLOB(ff_vert_6), LOCKSTEP_BLOB(ff_vert_7),
-        LOCKSTEP_BLOB(ff_vert_8), LOCKSTEP_BLOB(ff_vert_9), LOCKSTEP_BLOB(ff_vert_10), LOCKSTEP_BLOB(ff_vert_11),
-        LOCKSTEP_BLOB(ff_vert_12), LOCKSTEP_BLOB(ff_vert_13), LOCKSTEP_BLOB(ff_vert_14), LOCKSTEP_BLOB(ff_vert_15)};
-    return blobs[variant % kFFVariantCount];
+SpirvBlob ffVertSpirv(unsigned variant, ShaderKind kind) {
+    static const SpirvBlob exact[kFFVariantCount] = {LOCKSTEP_16(ff_vert)};
+    static const SpirvBlob textbook[kFFVariantCount] = {LOCKSTEP_16(ff_textbook_vert)};
+    return (kind == ShaderKind::Textbook ? textbook : exact)[variant % kFFVariantCount];
 }
 
 SpirvBlob ffFragSpirv(unsigned variant) {
-    static const SpirvBlob blobs[kFFVariantCount] = {
-        LOCKSTEP_BLOB(ff_frag_0), LOCKSTEP_BLOB(ff_frag_1), LOCKSTEP_BLOB(ff_frag_2), LOCKSTEP_BLOB(ff_frag_3),
-        LOCKSTEP_BLOB(ff_frag_4), LOCKSTEP_BLOB(ff_frag_5), LOCKSTEP_BLOB(ff_frag_6), LOCKSTEP_BLOB(ff_frag_7),
-        LOCKSTEP_BLOB(ff_frag_8), LOCKSTEP_BLOB(ff_frag_9), LOCKSTEP_BLOB(ff_frag_10), LOCKSTEP_BLOB(ff_frag_11),
-        LOCKSTEP_BLOB(ff_frag_12), LOCKSTEP_BLOB(ff_frag_13), LOCKSTEP_BLOB(ff_frag_14), LOCKSTEP_BLOB(ff_frag_15)};
+    static const SpirvBlob blobs[kFFVariantCount] = {LOCKSTEP_16(ff_frag)};
     return blobs[variant % kFFVariantCount];
 }
 
-SpirvBlob ffVertClipSpirv(unsigned variant) {
-    static const SpirvBlob blobs[kFFClipVariantCount] = {
-        LOCKSTEP_BLOB(ff_vert_clip_0), LOCKSTEP_BLOB(ff_vert_clip_1), LOCKSTEP_BLOB(ff_vert_clip_2), LOCKSTEP_BLOB(ff_vert_clip_3),
-        LOCKSTEP_BLOB(ff_vert_clip_4), LOCKSTEP_BLOB(ff_vert_clip_5), LOCKSTEP_BLOB(ff_vert_clip_6), LOCKSTEP_BLOB(ff_vert_clip_7)};
-    return blobs[variant % kFFClipVariantCount];
+SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind) {
+    static const SpirvBlob exact[kFFClipVariantCount] = {LOCKSTEP_8(ff_vert_clip)};
+    static const SpirvBlob textbook[kFFClipVariantCount] = {LOCKSTEP_8(ff_textbook_vert_clip)};
+    return (kind == ShaderKind::Textbook ? textbook : exact)[variant % kFFClipVariantCount];
 }
 
 }  // namespace lockstep::shaders

@@ -23,11 +23,15 @@ enum FFVariant : unsigned {
 };
 constexpr unsigned kFFVariantCount = FF_VARIANT_COUNT;
 
-SpirvBlob ffVertSpirv(unsigned variant);  // ff.vert: Mesa's fixed-function vertex program (ffvertex_prog.c)
-SpirvBlob ffFragSpirv(unsigned variant);
+// Which vertex stage: Exact = ff.vert, Mesa's fixed-function vertex program (ffvertex_prog.c)
+// replayed op for op; Textbook = ff_textbook.vert, the GL 2.1 equations written plainly.
+enum class ShaderKind { Exact, Textbook };
+
+SpirvBlob ffVertSpirv(unsigned variant, ShaderKind kind = ShaderKind::Exact);
+SpirvBlob ffFragSpirv(unsigned variant);  // ff.frag: colour select, texture environment, 8-bit alpha test
 // ff.vert with FF_CLIP_VIEWPORT for variants 0..7 (no edge flags): wide lines drawn under a
 // Vulkan viewport wider than GL's by a power of two, clipped at GL's viewport by gl_ClipDistance.
 constexpr unsigned kFFClipVariantCount = FF_CLIP_VARIANT_COUNT;
-SpirvBlob ffVertClipSpirv(unsigned variant);  // ff.frag: colour select, texture environment, 8-bit alpha test
+SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind = ShaderKind::Exact);
 
 }  // namespace lockstep::shaders
