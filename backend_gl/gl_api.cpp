@@ -38,7 +38,7 @@ core::Status GlFunctions::loadFbo(GlProcLoader proc, void* user, const char* suf
 }
 
 void Gl::BindBuffer(GLenum t, GLuint b) {
-    rec("glBindBuffer", En{t}, b);
+    st(rec("glBindBuffer", En{t}, b), "buffer binding " + traceArg(En{t}));
     if (t == GL_ARRAY_BUFFER) arrayBuffer_ = b;
     if (t == GL_ELEMENT_ARRAY_BUFFER) elementBuffer_ = b;
     fn.BindBuffer(t, b);
@@ -58,9 +58,119 @@ void Gl::beginSummary() {
 void Gl::endSummary() {
     static const char* const names[5] = {"glNormal3f", "glColor4f", "glTexCoord2f", "glVertex4f", "glArrayElement"};
     if (trace_)
-        for (int k = 0; k < used_; ++k)
-            trace_->add(std::string(names[order_[k]]) + " x " + std::to_string(counts_[order_[k]]));
+        for (int k = 0; k < used_; ++k) {
+            const int slot = order_[k];
+            core::TraceCall& c = trace_->add(std::string(names[slot]) + " x " + std::to_string(counts_[slot]), {}, names[slot]);
+            c.repeat = counts_[slot];
+            if (slot < 3) shadow_.erase(kCurrent[slot]);  // the last vertex's value is current now
+            if (slot == 4) arraysDrawn();
+        }
     inBegin_ = false;
+}
+
+void Gl::st(core::TraceCall* c, const std::string& key, const std::string& value) {
+    if (!c) return;
+    const std::string k = key.empty() ? c->name : key;
+    const std::string v = value.empty() ? c->text.substr(c->name.size()) : value;
+    auto it = shadow_.find(k);
+    c->redundant = it != shadow_.end() && it->second == v;
+    shadow_[k] = v;
+}
+
+void Gl::faces(core::TraceCall* c, GLenum face, const std::string& key, const std::string& value) {
+    if (!c) return;
+    bool redundant = true;
+    for (GLenum f : {GLenum(GL_FRONT), GLenum(GL_BACK)}) {
+        if (face != f && face != GL_FRONT_AND_BACK) continue;
+        const std::string k = key + " " + traceArg(En{f});
+        auto it = shadow_.find(k);
+        redundant = redundant && it != shadow_.end() && it->second == value;
+        shadow_[k] = value;
+    }
+    c->redundant = redundant;
+}
+
+void Gl::clientArray(core::TraceCall* c, GLenum array, bool on) {
+    if (!c) return;
+    st(c, "client array " + traceArg(En{array}), on ? "on" : "off");
+    const unsigned bit = array == GL_NORMAL_ARRAY ? 1u : array == GL_COLOR_ARRAY ? 2u : array == GL_TEXTURE_COORD_ARRAY ? 4u : 0u;
+    arrays_ = on ? (arrays_ | bit) : (arrays_ & ~bit);
+}
+
+void Gl::arraysDrawn() {
+    for (int slot = 0; slot < 3; ++slot)
+        if (arrays_ & (1u << slot)) shadow_.erase(kCurrent[slot]);
+}
+
+void Gl::forget(const std::string& keyPrefix) {
+    for (auto it = shadow_.begin(); it != shadow_.end();)
+        it = it->first.compare(0, keyPrefix.size(), keyPrefix) == 0 ? shadow_.erase(it) : std::next(it);
+}
+
+void Gl::created(core::TraceCall* c, const GLuint* names, GLsizei n) {
+    if (!c) return;
+    for (GLsizei i = 0; i < n; ++i) c->result += (i ? ", " : "") + traceArg(names[i]);
+}
+
+// Mesa's libGLU (src/libutil/project.c), step for step in the same types: gluPerspective builds a
+// GLdouble matrix and calls glMultMatrixd, or returns without a call when zFar == zNear,
+// sin(fovy / 2) == 0 or aspect == 0.
+void Gl::receivedPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear, GLdouble zFar) {
+    if (!trace_) return;
+    const double radians = fovy / 2 * 3.14159265358979323846 / 180;
+    const double deltaZ = zFar - zNear;
+    const double sine = ::sin(radians);
+    if (deltaZ == 0 || sine == 0 || aspect == 0) return;
+    const double cotangent = ::cos(radians) / sine;
+    GLdouble m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    m[0] = cotangent / aspect;
+    m[5] = cotangent;
+    m[10] = -(zFar + zNear) / deltaZ;
+    m[11] = -1;
+    m[14] = -2 * zNear * zFar / deltaZ;
+    m[15] = 0;
+    trace_->addReceived("glMultMatrixd(" + traceArg(Dv{m, 16}) + ")");
+}
+
+namespace {
+// libGLU's normalize() and cross(), in float; sqrt in double as C's sqrt() of a float expression.
+void gluNormalize(float v[3]) {
+    const float r = float(::sqrt(double(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])));
+    if (r == 0.0) return;
+    v[0] /= r;
+    v[1] /= r;
+    v[2] /= r;
+}
+void gluCross(const float a[3], const float b[3], float out[3]) {
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+}
+}  // namespace
+
+// gluLookAt: a GLfloat rotation built in float arithmetic, glMultMatrixf, then
+// glTranslated(-eye) in double.
+void Gl::receivedLookAt(GLdouble ex, GLdouble ey, GLdouble ez, GLdouble cx, GLdouble cy, GLdouble cz, GLdouble ux, GLdouble uy, GLdouble uz) {
+    if (!trace_) return;
+    float forward[3] = {float(cx - ex), float(cy - ey), float(cz - ez)};
+    float up[3] = {float(ux), float(uy), float(uz)};
+    float side[3];
+    gluNormalize(forward);
+    gluCross(forward, up, side);
+    gluNormalize(side);
+    gluCross(side, forward, up);
+    GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    m[0] = side[0];
+    m[4] = side[1];
+    m[8] = side[2];
+    m[1] = up[0];
+    m[5] = up[1];
+    m[9] = up[2];
+    m[2] = -forward[0];
+    m[6] = -forward[1];
+    m[10] = -forward[2];
+    trace_->addReceived("glMultMatrixf(" + traceArg(Fv{m, 16}) + ")");
+    trace_->addReceived("glTranslated(" + traceArg(-ex) + ", " + traceArg(-ey) + ", " + traceArg(-ez) + ")");
 }
 
 const char* glEnumName(GLenum e) {
@@ -89,7 +199,10 @@ const char* glEnumName(GLenum e) {
         N(GL_TEXTURE), N(GL_TEXTURE_2D), N(GL_TEXTURE_MIN_FILTER), N(GL_TEXTURE_MAG_FILTER), N(GL_TEXTURE_WRAP_S),
         N(GL_TEXTURE_WRAP_T), N(GL_NEAREST), N(GL_LINEAR), N(GL_REPEAT), N(GL_CLAMP_TO_EDGE), N(GL_MIRRORED_REPEAT),
         N(GL_TEXTURE_ENV), N(GL_TEXTURE_ENV_MODE), N(GL_MODULATE), N(GL_REPLACE), N(GL_DECAL), N(GL_UNPACK_ALIGNMENT),
-        N(GL_POLYGON_OFFSET_FILL), N(GL_POLYGON_OFFSET_LINE), N(GL_POLYGON_OFFSET_POINT),
+        N(GL_POLYGON_OFFSET_FILL), N(GL_POLYGON_OFFSET_LINE), N(GL_POLYGON_OFFSET_POINT), N(GL_TEXTURE_MATRIX),
+        N(GL_FRAMEBUFFER_COMPLETE), N(GL_FRAMEBUFFER_UNSUPPORTED), N(GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT),
+        N(GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT), N(GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT),
+        N(GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT), N(GL_FRAMEBUFFER_UNDEFINED),
 #undef N
     };
     for (const Name& n : names)

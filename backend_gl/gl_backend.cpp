@@ -192,6 +192,7 @@ struct GlBackend::Impl {
 
     ~Impl() {
         gl.setTrace(nullptr);
+        if (ctx) ctx->trace = nullptr;
         if (!ctx || !ctx->makeCurrent().ok()) return;
         for (auto& [id, b] : buffers) deleteBuffers(b);
         for (auto& [id, t] : textures) gl.DeleteTextures(1, &t);
@@ -240,6 +241,7 @@ struct GlBackend::Impl {
 
     Status ensureTarget(int w, int h) {
         if (fbo && w == targetW && h == targetH) return {};
+        core::TracePhaseScope setup(gl.trace(), core::TracePhase::Setup);  // kept across frames
         if (fbo) gl.DeleteFramebuffers(1, &fbo);
         if (colorRb) gl.DeleteRenderbuffers(1, &colorRb);
         if (depthRb) gl.DeleteRenderbuffers(1, &depthRb);
@@ -387,7 +389,10 @@ struct GlBackend::Impl {
             MeshBuffers* b = &temp;
             if (m.id != 0) {
                 auto it = buffers.find(m.id);
-                if (it == buffers.end()) it = buffers.emplace(m.id, upload(m)).first;
+                if (it == buffers.end()) {
+                    core::TracePhaseScope setup(gl.trace(), core::TracePhase::Setup);  // cached across frames
+                    it = buffers.emplace(m.id, upload(m)).first;
+                }
                 b = &it->second;
             } else {
                 temp = upload(m);
@@ -423,6 +428,8 @@ struct GlBackend::Impl {
                 return;
             }
         }
+        // A cached texture is set-up work; a temporary one belongs to the frame.
+        core::TracePhaseScope setup(t.id != 0 ? gl.trace() : nullptr, core::TracePhase::Setup);
         GLuint name = 0;
         gl.GenTextures(1, &name);
         gl.BindTexture(GL_TEXTURE_2D, name);
@@ -532,6 +539,7 @@ struct GlBackend::Impl {
         for (std::size_t i = 0; i < f.draws.size(); ++i) {
             const core::Draw& d = f.draws[i];
             const std::string label = drawLabel(i, d);
+            if (core::Trace* t = gl.trace()) t->beginNode(d.name);  // the draw's calls, chain pops and pushes included
             if (!d.mesh) return Status::error("backend_gl: " + label + " has no mesh");
             if (d.chain.size() > std::size_t(maxStack - 1))
                 return Status::error("backend_gl: " + label + ": node chain has " + std::to_string(d.chain.size()) +
@@ -557,6 +565,7 @@ struct GlBackend::Impl {
                 tempTexture = 0;
             }
             LOCKSTEP_TRY(check(label + " (mesh '" + d.mesh->name + "', " + submissionLabel(d.submission) + ")"));
+            if (core::Trace* t = gl.trace()) t->endNode();
         }
         return {};
     }
@@ -567,7 +576,10 @@ GlBackend::~GlBackend() = default;
 
 core::DeviceInfo GlBackend::device() const { return impl_->info; }
 GlDriver GlBackend::driver() const { return impl_->driver; }
-void GlBackend::setTrace(core::Trace* trace) { impl_->gl.setTrace(trace); }
+void GlBackend::setTrace(core::Trace* trace) {
+    impl_->gl.setTrace(trace);
+    if (impl_->ctx) impl_->ctx->trace = trace;
+}
 
 Status GlBackend::draw(const core::Frame& f) {
     Impl& m = *impl_;
@@ -575,6 +587,8 @@ Status GlBackend::draw(const core::Frame& f) {
     if (f.width <= 0 || f.height <= 0 || f.width > m.maxRenderbuffer || f.height > m.maxRenderbuffer)
         return Status::error("backend_gl: frame size " + std::to_string(f.width) + "x" + std::to_string(f.height) +
                              " is outside 1.." + std::to_string(m.maxRenderbuffer) + " (GL_MAX_RENDERBUFFER_SIZE)");
+    gl.newFrame();
+    if (core::Trace* t = gl.trace()) t->endNode();
     LOCKSTEP_TRY(m.ctx->makeCurrent());
     m.drawn = false;
     LOCKSTEP_TRY(m.ensureTarget(f.width, f.height));
@@ -607,6 +621,7 @@ Status GlBackend::draw(const core::Frame& f) {
     // --- draws, on the matrix stack ---
     m.pushed.clear();
     Status s = m.draws(f);
+    if (core::Trace* t = gl.trace()) t->endNode();
     m.popAll();
     LOCKSTEP_TRY(s);
     gl.Finish();
@@ -652,11 +667,13 @@ Status GlBackend::evaluateOps(const core::Ops& ops, bool projection, core::Mat4&
     return {};
 }
 
-Status createGlBackend(GlDriver driver, std::unique_ptr<GlBackend>& out) {
+Status createGlBackend(GlDriver driver, std::unique_ptr<GlBackend>& out, core::Trace* trace) {
     auto impl = std::make_unique<GlBackend::Impl>();
     impl->driver = driver;
     const std::string name = glDriverName(driver);
-    if (Status s = createGlContext(driver, impl->ctx); !s)
+    core::TracePhaseScope setup(trace, core::TracePhase::Setup);
+    impl->gl.setTrace(trace);
+    if (Status s = createGlContext(driver, impl->ctx, trace); !s)
         return Status::error(s.message() + " [driver '" + name + "'" +
                              (driver == GlDriver::Zink ? "; zink needs a working Vulkan driver such as lavapipe" : "") + "]");
     Gl& gl = impl->gl;

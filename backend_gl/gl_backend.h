@@ -109,12 +109,14 @@ private:
     struct Impl;
     explicit GlBackend(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
-    friend core::Status createGlBackend(GlDriver, std::unique_ptr<GlBackend>&);
+    friend core::Status createGlBackend(GlDriver, std::unique_ptr<GlBackend>&, core::Trace*);
 };
 
 // Creates the context (loading the driver's libraries on first use in the process), loads the
 // function table and picks the FBO entry points (GL 3.0 / ARB_framebuffer_object, else
-// EXT_framebuffer_object). Errors name the driver and what failed.
-core::Status createGlBackend(GlDriver driver, std::unique_ptr<GlBackend>& out);
+// EXT_framebuffer_object). Errors name the driver and what failed. With `trace`, the set-up
+// calls (context creation, entry-point lookups, glGetString ...) are recorded there in phase
+// Setup and the backend keeps recording into it (as setTrace(trace)).
+core::Status createGlBackend(GlDriver driver, std::unique_ptr<GlBackend>& out, core::Trace* trace = nullptr);
 
 }  // namespace lockstep::backend_gl

@@ -116,6 +116,13 @@ Status sym(void* lib, const char* libName, const char* name, F& f) {
     return {};
 }
 
+// Records one context call (no-op without a trace).
+void note(core::Trace* t, std::string text, std::string result = {}) {
+    if (t) t->add(std::move(text), std::move(result));
+}
+std::string quoted(const char* s) { return s ? "\"" + std::string(s) + "\"" : "NULL"; }
+const char* eglBool(EGLBoolean b) { return b ? "EGL_TRUE" : "EGL_FALSE"; }
+
 bool hasWord(const char* list, const char* word) {
     if (!list) return false;
     const std::size_t n = std::strlen(word);
@@ -137,6 +144,7 @@ public:
         LOCKSTEP_TRY(sym(libs.gl, "libOSMesa.so.8", "OSMesaGetProcAddress", getProc_));
         lib_ = libs.gl;
         ctx_ = create_(OSMESA_RGBA, 24, 8, 0, nullptr);
+        note(trace, "OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL)", ctx_ ? "OSMesaContext" : "NULL");
         if (!ctx_) return Status::error("backend_gl: OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL) failed");
         dummy_.assign(std::size_t(kDummy) * kDummy * 4, 0);
         return makeCurrent();
@@ -145,13 +153,18 @@ public:
         if (ctx_) destroy_(ctx_);
     }
     Status makeCurrent() override {
-        if (current_() == ctx_) return {};
-        if (!makeCurrent_(ctx_, dummy_.data(), GL_UNSIGNED_BYTE, kDummy, kDummy))
-            return Status::error("backend_gl: OSMesaMakeCurrent failed");
+        const OSMesaContext cur = current_();
+        note(trace, "OSMesaGetCurrentContext()", cur == ctx_ ? "this context" : cur ? "another context" : "NULL");
+        if (cur == ctx_) return {};
+        const GLboolean ok = makeCurrent_(ctx_, dummy_.data(), GL_UNSIGNED_BYTE, kDummy, kDummy);
+        note(trace, "OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, " + std::to_string(kDummy) + ", " + std::to_string(kDummy) + ")",
+             ok ? "GL_TRUE" : "GL_FALSE");
+        if (!ok) return Status::error("backend_gl: OSMesaMakeCurrent failed");
         return {};
     }
     void* proc(const char* name) const override {
         void* p = reinterpret_cast<void*>(getProc_(name));
+        note(trace, "OSMesaGetProcAddress(" + quoted(name) + ")", p ? "non-null" : "NULL");
         return p ? p : dlsym(lib_, name);
     }
     void* glu() const override { return glu_; }
@@ -202,12 +215,15 @@ public:
 
         // Display: surfaceless platform when the client extension is there, else the default display.
         const char* clientExt = queryString_(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+        note(trace, "eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)", quoted(clientExt));
         std::string tried;
         if (hasWord(clientExt, "EGL_MESA_platform_surfaceless")) {
-            auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(getProc_("eglGetPlatformDisplayEXT"));
+            auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(proc("eglGetPlatformDisplayEXT"));
             if (getPlatformDisplay) {
                 dpy_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-                if (dpy_ != EGL_NO_DISPLAY && !initialize_(dpy_, &major_, &minor_)) {
+                note(trace, "eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL)",
+                     dpy_ == EGL_NO_DISPLAY ? "EGL_NO_DISPLAY" : "EGLDisplay");
+                if (dpy_ != EGL_NO_DISPLAY && !initialize(dpy_)) {
                     tried = "surfaceless display: eglInitialize failed (" + eglError() + "); ";
                     dpy_ = EGL_NO_DISPLAY;
                 }
@@ -217,19 +233,26 @@ public:
         }
         if (dpy_ == EGL_NO_DISPLAY) {
             dpy_ = getDisplay_(EGL_DEFAULT_DISPLAY);
-            if (dpy_ == EGL_NO_DISPLAY || !initialize_(dpy_, &major_, &minor_))
+            note(trace, "eglGetDisplay(EGL_DEFAULT_DISPLAY)", dpy_ == EGL_NO_DISPLAY ? "EGL_NO_DISPLAY" : "EGLDisplay");
+            if (dpy_ == EGL_NO_DISPLAY || !initialize(dpy_))
                 return Status::error("backend_gl: EGL: no display (" + tried + "EGL_DEFAULT_DISPLAY: " + eglError() + ")");
         }
         const char* ext = queryString_(dpy_, EGL_EXTENSIONS);
+        note(trace, "eglQueryString(dpy, EGL_EXTENSIONS)", quoted(ext));
         if (!hasWord(ext, "EGL_KHR_surfaceless_context"))
             return Status::error("backend_gl: EGL: EGL_KHR_surfaceless_context is missing; cannot make a context current without a surface");
-        if (!bindApi_(EGL_OPENGL_API)) return Status::error("backend_gl: EGL: eglBindAPI(EGL_OPENGL_API) failed: " + eglError());
+        const EGLBoolean bound = bindApi_(EGL_OPENGL_API);
+        note(trace, "eglBindAPI(EGL_OPENGL_API)", eglBool(bound));
+        if (!bound) return Status::error("backend_gl: EGL: eglBindAPI(EGL_OPENGL_API) failed: " + eglError());
 
         // The config matters only for a default framebuffer, which is never used.
         const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
         EGLConfig config = EGL_NO_CONFIG_KHR;
         EGLint count = 0;
-        if (!chooseConfig_(dpy_, configAttribs, &config, 1, &count) || count < 1) {
+        const EGLBoolean chose = chooseConfig_(dpy_, configAttribs, &config, 1, &count);
+        note(trace, "eglChooseConfig(dpy, {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE}, &config, 1, &count)",
+             std::string(eglBool(chose)) + ", count " + std::to_string(count));
+        if (!chose || count < 1) {
             if (!hasWord(ext, "EGL_KHR_no_config_context"))
                 return Status::error("backend_gl: EGL: no config with EGL_OPENGL_BIT: " + eglError());
             config = EGL_NO_CONFIG_KHR;
@@ -237,8 +260,15 @@ public:
         const bool createContext = (major_ > 1 || minor_ >= 5) || hasWord(ext, "EGL_KHR_create_context");
         const EGLint compat[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
         const EGLint none[] = {EGL_NONE};
+        const std::string configText = config == EGL_NO_CONFIG_KHR ? "EGL_NO_CONFIG_KHR" : "config";
+        const std::string compatText = "{EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE}";
         ctx_ = createContext_(dpy_, config, EGL_NO_CONTEXT, createContext ? compat : none);
-        if (ctx_ == EGL_NO_CONTEXT && createContext) ctx_ = createContext_(dpy_, config, EGL_NO_CONTEXT, none);
+        note(trace, "eglCreateContext(dpy, " + configText + ", EGL_NO_CONTEXT, " + (createContext ? compatText : "{EGL_NONE}") + ")",
+             ctx_ == EGL_NO_CONTEXT ? "EGL_NO_CONTEXT" : "EGLContext");
+        if (ctx_ == EGL_NO_CONTEXT && createContext) {
+            ctx_ = createContext_(dpy_, config, EGL_NO_CONTEXT, none);
+            note(trace, "eglCreateContext(dpy, " + configText + ", EGL_NO_CONTEXT, {EGL_NONE})", ctx_ == EGL_NO_CONTEXT ? "EGL_NO_CONTEXT" : "EGLContext");
+        }
         if (ctx_ == EGL_NO_CONTEXT) return Status::error("backend_gl: EGL: eglCreateContext (desktop GL, compatibility) failed: " + eglError());
         return makeCurrent();
     }
@@ -251,8 +281,13 @@ public:
         if (liveWindowContext() == this) liveWindowContext() = nullptr;
     }
     Status makeCurrent() override {
-        if (currentContext_() == ctx_) return {};
-        if (!makeCurrent_(dpy_, surface_, surface_, ctx_))
+        const EGLContext cur = currentContext_();
+        note(trace, "eglGetCurrentContext()", cur == ctx_ ? "this context" : cur == EGL_NO_CONTEXT ? "EGL_NO_CONTEXT" : "another context");
+        if (cur == ctx_) return {};
+        const EGLBoolean made = makeCurrent_(dpy_, surface_, surface_, ctx_);
+        const std::string surf = surface_ == EGL_NO_SURFACE ? "EGL_NO_SURFACE" : "surface";
+        note(trace, "eglMakeCurrent(dpy, " + surf + ", " + surf + ", ctx)", eglBool(made));
+        if (!made)
             return Status::error(std::string("backend_gl: EGL: eglMakeCurrent(") + (surface_ == EGL_NO_SURFACE ? "EGL_NO_SURFACE" : "window surface") +
                                  ") failed: " + eglError());
         return {};
@@ -263,7 +298,11 @@ public:
         return {};
     }
     std::string windowInfo() const override { return info_; }
-    void* proc(const char* name) const override { return reinterpret_cast<void*>(getProc_(name)); }
+    void* proc(const char* name) const override {
+        void* p = reinterpret_cast<void*>(getProc_(name));
+        note(trace, "eglGetProcAddress(" + quoted(name) + ")", p ? "non-null" : "NULL");
+        return p;
+    }
     void* glu() const override { return glu_; }
 
 private:
@@ -313,9 +352,16 @@ private:
         liveWindowContext() = this;
         return {};
     }
+    bool initialize(EGLDisplay d) {
+        const EGLBoolean ok = initialize_(d, &major_, &minor_);
+        note(trace, "eglInitialize(dpy, &major, &minor)", std::string(eglBool(ok)) + (ok ? " (" + std::to_string(major_) + "." + std::to_string(minor_) + ")" : ""));
+        return ok;
+    }
     std::string eglError() const {
         char b[32];
-        std::snprintf(b, sizeof b, "EGL error 0x%04X", unsigned(getError_()));
+        const EGLint e = getError_();
+        std::snprintf(b, sizeof b, "EGL error 0x%04X", unsigned(e));
+        note(trace, "eglGetError()", b + 10);
         return b;
     }
     decltype(&::eglGetProcAddress) getProc_ = nullptr;
@@ -348,15 +394,17 @@ private:
 void setGlWindowTarget(const GlWindowTarget& target) { pendingWindow() = target; }
 GlContext* glWindowContext() { return liveWindowContext(); }
 
-Status createGlContext(GlDriver driver, std::unique_ptr<GlContext>& out) {
+Status createGlContext(GlDriver driver, std::unique_ptr<GlContext>& out, core::Trace* trace) {
     Loaded libs;
     LOCKSTEP_TRY(loadLibraries(driver, libs));
     if (kindOf(driver) == Kind::OSMesa) {
         auto ctx = std::make_unique<OsMesaContext>();
+        ctx->trace = trace;
         LOCKSTEP_TRY(ctx->init(libs));
         out = std::move(ctx);
     } else {
         auto ctx = std::make_unique<EglContext>();
+        ctx->trace = trace;
         LOCKSTEP_TRY(ctx->init(libs));
         out = std::move(ctx);
     }

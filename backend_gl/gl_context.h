@@ -45,6 +45,10 @@ public:
     // Window contexts only: what the §1 set-up got, one "name value" per line (EGL version,
     // vendor, client APIs, the config's sizes, swap interval); empty for the offscreen kinds.
     virtual std::string windowInfo() const { return {}; }
+
+    // Where the context's own calls (OSMesa* / egl*: creation, eglGetProcAddress, the
+    // eglGetCurrentContext check of makeCurrent) are recorded; null records nothing. Not owned.
+    core::Trace* trace = nullptr;
 };
 
 struct GlWindowTarget {
@@ -57,7 +61,8 @@ void setGlWindowTarget(const GlWindowTarget& target);
 // The live window context of the process (the last one made), or null.
 GlContext* glWindowContext();
 
-// Loads the driver's libraries (once per process), creates a context and makes it current.
-core::Status createGlContext(GlDriver driver, std::unique_ptr<GlContext>& out);
+// Loads the driver's libraries (once per process), creates a context and makes it current,
+// recording the offscreen context's creation calls into `trace` when one is given.
+core::Status createGlContext(GlDriver driver, std::unique_ptr<GlContext>& out, core::Trace* trace = nullptr);
 
 }  // namespace lockstep::backend_gl

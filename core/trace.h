@@ -10,7 +10,9 @@
 //   - node:   index into `nodes` (the scene node / Draw the call belongs to), -1 = frame-level work;
 //   - depth:  0 = issued by Lockstep; 1 = what the driver received on its behalf (e.g. the
 //             glMultMatrixd that gluPerspective issues), listed right after its parent;
-//   - redundant: a GL state call that set a value already current (marked, never hidden).
+//   - redundant: a GL state call that set a value already current (marked, never hidden);
+//   - repeat: how many calls the entry stands for (the per-vertex calls between glBegin and
+//             glEnd are listed once, "glVertex4f x 36", with repeat 36), for counts per kind.
 // The backends set `phase` and `node` through the helpers below; the call sites only add calls.
 #pragma once
 #include <string>
@@ -29,6 +31,7 @@ struct TraceCall {
     int node = -1;
     int depth = 0;
     bool redundant = false;
+    int repeat = 1;
 };
 
 struct Trace {
@@ -51,6 +54,12 @@ struct Trace {
         node = int(nodes.size()) - 1;
     }
     void endNode() { node = -1; }
+    // Appends a depth-1 call: what the driver received on behalf of the call added just before.
+    TraceCall& addReceived(std::string text, std::string name = {}) {
+        TraceCall& c = add(std::move(text), {}, std::move(name));
+        c.depth = 1;
+        return c;
+    }
 
     // The texts alone, in order (what gl-calls.txt and vk-calls.txt list).
     std::vector<std::string> lines() const {
