@@ -19,5 +19,6 @@ void addDigest(CLI::App& app, int& result);  // hashes of every render, for byte
 void addView(CLI::App& app, int& result);  // only with LOCKSTEP_VIEWER
 void addInfo(CLI::App& app, int& result);
 void addAnim(CLI::App& app, int& result);
+void addTrace(CLI::App& app, int& result);  // every API call of one frame (app/cmd_trace.cpp)
 
 }  // namespace lockstep::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     lockstep::app::addDigest(app, result);
     lockstep::app::addInfo(app, result);
     lockstep::app::addAnim(app, result);
+    lockstep::app::addTrace(app, result);
 #ifdef LOCKSTEP_VIEWER
     lockstep::app::addView(app, result);
 #endif

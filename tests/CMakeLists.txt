@@ -81,3 +81,10 @@ add_executable(lockstep_conform_unit_tests test_conform_unit.cpp ${PROJECT_SOURC
   ${PROJECT_SOURCE_DIR}/app/conform_shard.cpp ${PROJECT_SOURCE_DIR}/app/report.cpp)
 target_link_libraries(lockstep_conform_unit_tests PRIVATE lockstep_core nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(lockstep_conform_unit_tests DISCOVERY_TIMEOUT 60)
+# `lockstep trace`: golden GL traces of two cases (exact; regenerate as test_trace_golden.sh says),
+# the desk fan's GL calls against apitrace under EGL (skipped without apitrace), and the command line.
+add_test(NAME trace.golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_golden.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/trace-golden ${PROJECT_SOURCE_DIR})
+add_test(NAME trace.apitrace COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_apitrace.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/trace-apitrace)
+add_test(NAME trace.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_cli.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/trace-cli ${PROJECT_SOURCE_DIR})
+set_tests_properties(trace.golden trace.apitrace trace.cli PROPERTIES ENVIRONMENT "${_env}")
+set_tests_properties(trace.apitrace PROPERTIES SKIP_RETURN_CODE 77)
