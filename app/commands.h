@@ -20,5 +20,6 @@ void addView(CLI::App& app, int& result);  // only with LOCKSTEP_VIEWER
 void addInfo(CLI::App& app, int& result);
 void addAnim(CLI::App& app, int& result);
 void addExplain(CLI::App& app, int& result);  // what a case teaches: manual section, GL calls, Vulkan mechanisms, agreement
+void addTrace(CLI::App& app, int& result);  // every API call of one frame (app/cmd_trace.cpp)
 
 }  // namespace lockstep::app

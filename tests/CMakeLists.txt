@@ -91,3 +91,10 @@ set_tests_properties(seed_to_code PROPERTIES SKIP_RETURN_CODE 77)
 # `lockstep explain CASE`: the manual's section, real GL calls, the Vulkan mechanisms, the agreement; bad input exits 2.
 add_test(NAME explain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_explain.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/explain ${PROJECT_SOURCE_DIR})
 set_tests_properties(explain PROPERTIES ENVIRONMENT "${_env}")
+# `lockstep trace`: golden GL traces of two cases (exact; regenerate as test_trace_golden.sh says),
+# the desk fan's GL calls against apitrace under EGL (skipped without apitrace), and the command line.
+add_test(NAME trace.golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_golden.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/trace-golden ${PROJECT_SOURCE_DIR})
+add_test(NAME trace.apitrace COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_apitrace.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/trace-apitrace)
+add_test(NAME trace.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_cli.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/trace-cli ${PROJECT_SOURCE_DIR})
+set_tests_properties(trace.golden trace.apitrace trace.cli PROPERTIES ENVIRONMENT "${_env}")
+set_tests_properties(trace.apitrace PROPERTIES SKIP_RETURN_CODE 77)
