@@ -103,9 +103,9 @@ int run(const TraceArgs& a) {
         report.apis.push_back(TracedApi{"gl", "OpenGL", gl->device(), &glTrace});
     }
     if (wantVk) {
-        // The Vulkan backend records from setTrace() on: whatever it records is shown as it is.
-        core::Status s = backend_vk::createVkBackend(backend_vk::VkOptions{}, vk);
-        if (s) vk->setTrace(&vkTrace);
+        backend_vk::VkOptions opt;
+        opt.trace = &vkTrace;  // traced from the instance's creation on (every call goes through backend_vk/vk_api)
+        core::Status s = backend_vk::createVkBackend(opt, vk);
         if (s) s = vk->render(frame, image);
         if (!s) return fail(kFailure, "Vulkan backend: " + s.message());
         vk->setTrace(nullptr);
