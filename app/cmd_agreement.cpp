@@ -118,6 +118,18 @@ int runAgreement(const AgreementArgs& a) {
         else unavailable[d] = "conform exited " + std::to_string(code);
     }
     const std::string ref = drivers[0];
+    // The lesson of ff_textbook.vert: the same cases with the GL 2.1 equations written plainly.
+    Results textbook;
+    bool haveTextbook = false;
+    if (results.count(ref)) {
+        std::vector<std::string> args = {"/proc/self/exe", "conform", "--quiet", "--gl-driver", ref, "--shader", "textbook",
+                                         "--results", tmp + "/textbook.json", "--jobs", std::to_string(a.jobs)};
+        for (const auto& p : paths) args.push_back(p);
+        std::fprintf(stderr, "agreement: running the cases with the textbook vertex shader (GL on %s)\n", ref.c_str());
+        const int code = runChild(args);
+        haveTextbook = (code == kOk || code == kMismatch) && readResultsJson(tmp + "/textbook.json", textbook);
+        if (!haveTextbook) unavailable["textbook shader"] = "conform exited " + std::to_string(code);
+    }
     if (!results.count(ref)) {
         std::fprintf(stderr, "lockstep agreement: the reference driver %s did not run (%s)\n", ref.c_str(), unavailable[ref].c_str());
         std::filesystem::remove_all(tmp);
@@ -133,7 +145,25 @@ int runAgreement(const AgreementArgs& a) {
     };
     std::vector<std::string> columns = {"Lockstep-VK vs " + label(ref)};
     for (std::size_t i = 1; i < drivers.size(); i++) columns.push_back(label(drivers[i]) + " vs " + label(ref));
+    const std::string textbookColumn = "Lockstep-VK, textbook shader, vs " + label(ref);
+    if (haveTextbook) columns.push_back(textbookColumn);
     std::vector<std::string> details;
+    auto addVk = [&](const CaseResult& c, const std::string& column) {
+        Cell& vk = table[c.section][column];
+        vk.cases++;
+        if (c.status == "Crash") { vk.missing++; details.push_back("- `" + c.name + "` " + column + ": " + c.message); return; }
+        const int md = std::max({c.maxChannelDiff[0], c.maxChannelDiff[1], c.maxChannelDiff[2], c.maxChannelDiff[3]});
+        if (c.colorPixelsDiffering == 0) vk.exact++;
+        else if (md <= 1) vk.oneLsb++;
+        else vk.worse++;
+        vk.maxDiff = std::max(vk.maxDiff, md);
+        if (c.depthPixelsDiffering == 0) vk.depthExact++;
+        vk.maxDepth = std::max(vk.maxDepth, c.maxDepthDiff);
+        if (column == textbookColumn && c.colorPixelsDiffering)  // depth differences of the textbook shader are many and small: counted, not listed
+            details.push_back("- `" + c.name + "` " + column + ": " + std::to_string(c.colorPixelsDiffering) + " px colour (max " + std::to_string(md) + " LSB)");
+    };
+    if (haveTextbook)
+        for (const CaseResult& c : textbook.cases) addVk(c, textbookColumn);
     for (const CaseResult& c : results[ref].cases) {
         Cell& vk = table[c.section][columns[0]];
         vk.cases++;
@@ -175,7 +205,10 @@ int runAgreement(const AgreementArgs& a) {
     md << "Each cell counts the conformance cases of one manual section whose images are bit-identical (colour and depth), "
           "within one step of 255 in colour, or worse. The first column is Lockstep's own claim (its Vulkan backend against "
           "fixed-function GL on llvmpipe); the others are third opinions: Mesa's other GL implementations rendering the same "
-          "calls, against llvmpipe.\n\n";
+          "calls, against llvmpipe. The last column is the lesson of `--shader textbook` (shaders/ff_textbook.vert): the same "
+          "Vulkan backend with the GL 2.1 lighting and transform equations written plainly (dot(), normalize(), pow(), "
+          "mvp * position, no `precise`) instead of Mesa's program replayed op for op; every difference in it comes from the "
+          "order and fusing of floating-point operations alone.\n\n";
     md << "Environment:\n\n";
     for (const std::string& d : drivers) {
         if (!results.count(d)) continue;

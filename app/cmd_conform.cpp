@@ -46,6 +46,7 @@ struct ConformArgs {
     std::string report;
     std::string results;        // write results.json here
     std::string glDriver = "osmesa";
+    std::string shader = "exact";  // the Vulkan vertex stage: exact (ff.vert) or textbook (ff_textbook.vert)
     std::string expectations;   // default: <first dir>/expectations.json if present
     std::string baseline, updateBaseline;
     std::string shard;          // I/N, gitlab, k8s, auto
@@ -293,7 +294,7 @@ int finish(const ConformArgs& a, const Results& res, const Configuration* config
 }
 
 int runConform(ConformArgs a) {
-    if (a.worker) return runWorker(WorkerOptions{a.glDriver, a.expectations, a.saveGl, a.bisect});
+    if (a.worker) return runWorker(WorkerOptions{a.glDriver, a.expectations, a.saveGl, a.bisect, a.shader == "textbook"});
     if (!a.suite.empty()) return runSuite(SuiteOptions{a.suite, a.suiteOut, a.shard, a.shardTotal, a.quiet});
     const auto t0 = std::chrono::steady_clock::now();
     const std::string date = nowUtc();
@@ -372,6 +373,7 @@ int runConform(ConformArgs a) {
     if (!a.expectations.empty()) { po.workerArgv.push_back("--expectations"); po.workerArgv.push_back(a.expectations); }
     if (!a.saveGl.empty()) { po.workerArgv.push_back("--save-gl"); po.workerArgv.push_back(a.saveGl); }
     if (a.bisect) po.workerArgv.push_back("--bisect");
+    if (a.shader != "exact") { po.workerArgv.push_back("--shader"); po.workerArgv.push_back(a.shader); }
     po.jobs = a.jobs;
     po.timeoutSeconds = a.timeout;
     PoolCallbacks cb;
@@ -462,6 +464,8 @@ void addConform(CLI::App& app, int& result) {
     cmd->add_option("--shard", a->shard, "I/N (0-based), gitlab (CI_NODE_INDEX/CI_NODE_TOTAL), k8s (JOB_COMPLETION_INDEX) or auto: case k runs in shard k mod N");
     cmd->add_option("--shard-total", a->shardTotal, "the number of shards for --shard k8s (else LOCKSTEP_SHARD_TOTAL)");
     cmd->add_flag("--list", a->list, "print the cases this shard would run, and run nothing");
+    cmd->add_option("--shader", a->shader, "the Vulkan vertex stage: exact (Mesa's program, op for op) or textbook (the GL 2.1 equations written plainly; for the lesson, not exact)")
+        ->check(CLI::IsMember({"exact", "textbook"}))->capture_default_str();
     cmd->add_flag("--bisect", a->bisect, "on a failure, find the first draw whose buffers differ and show its state");
     cmd->add_option("--expect-renderer", a->expectRenderer, "fail (exit 3) unless the GL renderer string contains this");
     cmd->add_option("--expect-mesa", a->expectMesa, "fail (exit 3) unless the GL driver is this Mesa version");

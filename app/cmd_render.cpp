@@ -29,6 +29,7 @@ struct RenderArgs {
     std::vector<std::string> controls;  // name=value
     bool validation = false;
     bool trace = false;
+    std::string shader = "exact";  // the Vulkan vertex stage: exact or textbook
     std::string maxMemory;               // --max-memory SIZE
     std::vector<std::string> limits;     // --limit NAME=VALUE
 };
@@ -179,6 +180,7 @@ int run(const RenderArgs& a) {
         std::unique_ptr<backend_vk::VkBackend>& b = vkBackend;
         backend_vk::VkOptions opt;
         opt.validation = a.validation;
+        opt.textbookShader = a.shader == "textbook";
         if (a.trace) opt.trace = &vkTrace;  // the set-up too: instance, device, pipelines' layouts, shaders
         core::Status s = backend_vk::createVkBackend(opt, b);
         if (s) s = b->render(frame, vk);
@@ -233,6 +235,8 @@ void addRender(CLI::App& app, int& result) {
     cmd->add_option("--control", args->controls, "set a control, NAME=VALUE (repeatable; `lockstep list` shows each model's)");
     cmd->add_flag("--validation", args->validation, "enable the Vulkan validation layers; any message fails");
     cmd->add_flag("--trace", args->trace, "also write the API calls each backend made: gl-calls.txt and vk-calls.txt");
+    cmd->add_option("--shader", args->shader, "the Vulkan vertex stage: exact (Mesa's program, op for op) or textbook (the GL 2.1 equations written plainly)")
+        ->check(CLI::IsMember({"exact", "textbook"}))->capture_default_str();
     cmd->add_option("--max-memory", args->maxMemory, "memory a model file may make Lockstep allocate, e.g. 8G (default 4G; same as --limit memory=SIZE)");
     cmd->add_option("--limit", args->limits, "raise a reader limit, NAME=VALUE: memory, file-size (256M), nodes (100000), texture-side (16384), json-depth (256)");
     cmd->callback([args, &result] { result = run(*args); });

@@ -353,6 +353,7 @@ int runWorker(const WorkerOptions& o) {
     std::unique_ptr<backend_vk::VkBackend> vk;
     backend_vk::VkOptions opt;
     opt.validation = true;
+    opt.textbookShader = o.textbookShader;
     if (core::Status s = backend_vk::createVkBackend(opt, vk); !s) { sendLine({{"type", "fatal"}, {"message", "Vulkan: " + s.message()}}); return kFailure; }
     sendLine({{"type", "hello"}, {"environment", environmentOf(*gl, *vk)}});
     for (std::string line; std::getline(std::cin, line);) {

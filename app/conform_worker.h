@@ -21,6 +21,7 @@ struct WorkerOptions {
     std::string expectations;  // loaded by the worker (tolerance overrides, known failures)
     std::string saveGl;        // folder for `lockstep agreement`
     bool bisect = false;       // on a comparison failure, find the first draw whose buffers differ
+    bool textbookShader = false;  // backend_vk with ff_textbook.vert (`--shader textbook`)
 };
 
 int runWorker(const WorkerOptions& options);
