@@ -29,6 +29,7 @@
 #include "backend_gl/gl_backend.h"
 #include "backend_vk/vk_backend.h"
 #include "core/ff/lighting.h"
+#include "core/ff/plan.h"
 #include "core/image.h"
 #include "core/io/case_file.h"
 #include "core/trace.h"
@@ -241,23 +242,6 @@ private:
     std::vector<Feature> list_;
 };
 
-// A vertex's clip position the way ff.vert computes gl_Position, and the draw module's clip test
-// (backend_vk uses both to pick llvmpipe's quad split and the line clipping path).
-glm::vec4 clipPosition(const core::FFUniforms& u, const glm::vec4& v) {
-    glm::vec4 t = u.mvp[0] * v.x;
-    t = v.y * u.mvp[1] + t;
-    t = v.z * u.mvp[2] + t;
-    t = v.w * u.mvp[3] + t;
-    return t;
-}
-bool anyOutsideClipVolume(const core::Mesh& m, const core::FFUniforms& u) {
-    for (std::size_t k = 0; k < m.vertexCount(); k++) {
-        const glm::vec4 t = clipPosition(u, m.positions[m.indices.empty() ? k : m.indices[k]]);
-        if (t.x > t.w || t.x + t.w < 0.0f || t.y > t.w || t.y + t.w < 0.0f || t.z > t.w || t.z + t.w < 0.0f) return true;
-    }
-    return false;
-}
-
 void frameFeatures(const core::Frame& f, Features& out) {
     out.add("Clip space and depth", "GL's clip z in [-w, w], window z = z_nd * (far - near) / 2 + (near + far) / 2",
             "VK_EXT_depth_clip_control: VkPipelineViewportDepthClipControlCreateInfoEXT.negativeOneToOne = VK_TRUE in every pipeline, so "
@@ -325,6 +309,14 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
     const std::string who = d.name;
     const core::FFUniforms u = core::ffUniforms(f, d);
     const int fl = u.flags.x;
+    // The rules backend_vk follows for this draw, from the same API-neutral plan (core/ff/plan.h).
+    std::size_t index = 0;
+    while (index < f.draws.size() && &f.draws[index] != &d) index++;
+    core::ff::DeviceLimits limits;
+    limits.maxPointSize = 1e9f; limits.maxLineWidth = 1e9f;
+    limits.maxViewport[0] = limits.maxViewport[1] = 16384.0f;  // lavapipe's maxViewportDimensions
+    limits.viewportBounds[0] = -32768.0f; limits.viewportBounds[1] = 32767.0f;
+    const core::ff::DrawPlan plan = core::ff::planDraw(f, index, limits);
     const core::Prim mode = m.mode;
     const bool flat = st.shadeModel == core::ShadeModel::Flat;
     const bool unfilled = isPolygonMode(mode) && (st.polygonFront != core::PolygonMode::Fill || st.polygonBack != core::PolygonMode::Fill);
@@ -337,7 +329,7 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
                 "core/frame.cpp, core/mesa_matrix.h", who);
 
     // Submission path and topology
-    const bool indexedPath = !m.indices.empty() && d.submission != core::Submission::Immediate && d.submission != core::Submission::ArrayElement;
+    const bool indexedPath = plan.rules.indexedPath;
     const std::string path = std::string(core::submissionName(d.submission)) + (m.indices.empty() ? "" : " (indexed mesh)");
     out.add("Vertex submission", std::string(core::primName(mode)) + " via " + path,
             "the mesh is uploaded once into device buffers (positions, normals, colours, texcoords, 32-bit indices) and drawn with "
@@ -349,8 +341,8 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
     case core::Prim::Quads:
     case core::Prim::QuadStrip: {
         const bool strip = mode == core::Prim::QuadStrip;
-        const bool piped = unfilled || (!indexedPath && anyOutsideClipVolume(m, u));
-        const bool flatRule = flat && readsColour;
+        const bool piped = std::find(plan.rules.pipelineChunks.begin(), plan.rules.pipelineChunks.end(), true) != plan.rules.pipelineChunks.end();
+        const bool flatRule = plan.rules.flat;
         std::string rule;
         if (piped)
             rule = std::string(unfilled ? "an unfilled polygon mode" : "a vertex outside the clip volume") +
@@ -395,19 +387,17 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
     // Lines and points
     const bool lineRaster = isLineMode(mode) || (unfilled && (st.polygonFront == core::PolygonMode::Line || st.polygonBack == core::PolygonMode::Line));
     const bool pointRaster = mode == core::Prim::Points || (unfilled && (st.polygonFront == core::PolygonMode::Point || st.polygonBack == core::PolygonMode::Point));
-    const core::Viewport v = f.effectiveViewport();
-    const bool covers = v.x <= 0 && v.y <= 0 && v.x + v.width >= f.width && v.y + v.height >= f.height;
     if (lineRaster) {
         out.add("Lines", "glLineWidth(" + num(st.lineWidth) + ")",
                 "VK_EXT_line_rasterization: VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT (lavapipe's default is rectangular lines), "
                 "VkPipelineRasterizationStateCreateInfo.lineWidth = " + num(st.lineWidth),
                 "backend_vk/vk_pipeline.cpp", who);
-        if (isLineMode(mode) && st.lineWidth > 1.0f && !covers)
+        if (isLineMode(mode) && plan.wideViewport)
             out.add("Wide lines past the viewport", "a wide line reaches past a glViewport smaller than the target (GL does not scissor)",
                     "the draw is recorded under a Vulkan viewport 2^k times GL's around the same centre; the FF_CLIP_VIEWPORT variant of "
                     "ff.vert scales x, y by 2^-k (exact) and clips at GL's view volume with four gl_ClipDistance",
                     "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record), shaders/ff.vert", who);
-        else if (isLineMode(mode) && anyOutsideClipVolume(m, u))
+        else if (isLineMode(mode) && plan.clipViewport)
             out.add("Clipped lines", "a line GL clips against its view volume",
                     "FF_CLIP_VIEWPORT variant of ff.vert: gl_ClipDistance at GL's view volume (w - x, w + x, w - y, w + y), so the "
                     "clipped endpoints are GL's and not lavapipe's guard-band ones",
@@ -423,7 +413,7 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
                     : "specialisation constants 22, 23 (kPointSize, kPolygonPoints): ff.vert's nudgedPoint() keeps the vertex (it "
                       "still decides facing and offset) and nudges it by 1/256 pixel only where Vulkan's square would land one pixel off",
                 "shaders/ff.vert", who);
-        if (mode == core::Prim::Points && core::ffLegacyPointSize(st.pointSize) > 1 && !covers)
+        if (mode == core::Prim::Points && plan.wideViewport)
             out.add("Wide points past the viewport", "a wide point reaches past a glViewport smaller than the target",
                     "recorded under a Vulkan viewport covering GL's viewport and the target (u.rasterViewport), which legacyPoint() "
                     "places the square through",

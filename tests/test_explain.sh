@@ -48,7 +48,7 @@ if run two_side 0 explain "$cases/lighting/two_side_on.json"; then
   has two_side '^section  §3 Lighting and materials' '^also     §2 Coordinate systems, projections, viewport — projection glOrtho' \
     'glLightModeli\(GL_LIGHT_MODEL_TWO_SIDE, (1|GL_TRUE)\)' '^  glMaterialfv\(GL_BACK, GL_DIFFUSE' \
     'Two-sided lighting' 'gl_FrontFacing' 'FF_TWO_SIDE' 'Per-vertex lighting  \[quad\]' 'object space' \
-    'vkCreateGraphicsPipelines' 'vkCmdDrawIndexed\(6, ' '^result   pass'
+    'vkCreateGraphicsPipelines' 'vkCmdDrawIndexed\(VkCommandBuffer#[0-9]+, 6, ' '^result   pass'
   lacks two_side 'VK_EXT_provoking_vertex'
 fi
 
