@@ -207,8 +207,9 @@ int runAgreement(const AgreementArgs& a) {
           "fixed-function GL on llvmpipe); the others are third opinions: Mesa's other GL implementations rendering the same "
           "calls, against llvmpipe. The last column is the lesson of `--shader textbook` (shaders/ff_textbook.vert): the same "
           "Vulkan backend with the GL 2.1 lighting and transform equations written plainly (dot(), normalize(), pow(), "
-          "mvp * position, no `precise`) instead of Mesa's program replayed op for op; every difference in it comes from the "
-          "order and fusing of floating-point operations alone.\n\n";
+          "mvp * position, no `precise`) instead of Mesa's program replayed op for op; the equations are the same, so every difference in "
+          "it comes from how the floating-point arithmetic is ordered, fused and rounded (a vertex exactly on a spot cone's edge "
+          "falls inside or outside by one rounding: up to 142 LSB).\n\n";
     md << "Environment:\n\n";
     for (const std::string& d : drivers) {
         if (!results.count(d)) continue;
