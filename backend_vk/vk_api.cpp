@@ -48,6 +48,15 @@ std::string Vk::num(double v) {
     return buf;
 }
 
+std::string Vk::numf(float v) {
+    char buf[32];
+    for (int prec = 6; prec <= 9; ++prec) {
+        std::snprintf(buf, sizeof buf, "%.*g", prec, double(v));
+        if (std::strtof(buf, nullptr) == v) break;
+    }
+    return buf;
+}
+
 std::string Vk::resultText(VkResult r) { return resultName(r); }
 
 std::string Vk::describe(const VkBufferCreateInfo* p) {
@@ -77,8 +86,8 @@ std::string Vk::describe(const VkSubmitInfo* p) {
 }
 
 std::string Vk::describe(const VkViewport* p) {
-    return "{" + num(p->x) + ", " + num(p->y) + ", " + num(p->width) + ", " + num(p->height) + ", " + num(p->minDepth) + ", " +
-           num(p->maxDepth) + "}";
+    return "{" + numf(p->x) + ", " + numf(p->y) + ", " + numf(p->width) + ", " + numf(p->height) + ", " + numf(p->minDepth) + ", " +
+           numf(p->maxDepth) + "}";
 }
 
 std::string Vk::describe(const VkRect2D* p) {
@@ -91,8 +100,8 @@ std::string Vk::describe(const VkRenderPassBeginInfo* p) {
                       "x" + std::to_string(p->renderArea.extent.height);
     if (p->clearValueCount >= 2) {
         const VkClearValue* c = p->pClearValues;
-        out += ", clear colour (" + num(c[0].color.float32[0]) + ", " + num(c[0].color.float32[1]) + ", " + num(c[0].color.float32[2]) +
-               ", " + num(c[0].color.float32[3]) + "), depth " + num(c[1].depthStencil.depth);
+        out += ", clear colour (" + numf(c[0].color.float32[0]) + ", " + numf(c[0].color.float32[1]) + ", " + numf(c[0].color.float32[2]) +
+               ", " + numf(c[0].color.float32[3]) + "), depth " + numf(c[1].depthStencil.depth);
     }
     return out + "}";
 }
@@ -108,7 +117,7 @@ std::string Vk::describe(const VkGraphicsPipelineCreateInfo* p) {
         out += std::string(", polygon mode ") + (unsigned(r->polygonMode) < 3 ? modes[r->polygonMode] : "?");
         out += std::string(", cull ") + (r->cullMode < 4 ? culls[r->cullMode] : "?");
         out += r->frontFace == VK_FRONT_FACE_COUNTER_CLOCKWISE ? ", front CCW" : ", front CW";
-        out += ", line width " + num(r->lineWidth);
+        out += ", line width " + numf(r->lineWidth);
         if (r->depthBiasEnable) out += ", depth bias";
     }
     if (const VkPipelineDepthStencilStateCreateInfo* d = p->pDepthStencilState)
@@ -136,7 +145,7 @@ std::string Vk::describe(const VkShaderModuleCreateInfo* p) { return "{" + std::
 
 std::string Vk::describe(const VkSamplerCreateInfo* p) {
     return "{min " + std::to_string(int(p->minFilter)) + ", mag " + std::to_string(int(p->magFilter)) + ", wrap " +
-           std::to_string(int(p->addressModeU)) + "/" + std::to_string(int(p->addressModeV)) + ", maxLod " + num(p->maxLod) + "}";
+           std::to_string(int(p->addressModeU)) + "/" + std::to_string(int(p->addressModeV)) + ", maxLod " + numf(p->maxLod) + "}";
 }
 
 std::string Vk::describe(const VkDeviceSize* p) { return "{" + std::to_string(*p) + "}"; }

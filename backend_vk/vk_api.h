@@ -105,6 +105,7 @@ private:
     template <typename T> std::string fmt(T v) {
         if constexpr (std::is_same_v<T, VkResult>) return resultText(v);
         else if constexpr (std::is_enum_v<T>) return std::to_string(static_cast<long long>(v));
+        else if constexpr (std::is_same_v<T, float>) return numf(v);
         else if constexpr (std::is_floating_point_v<T>) return num(double(v));
         else if constexpr (std::is_integral_v<T>) return std::to_string(v);
         else if constexpr (VkHandleName<T>::value != nullptr) return handleName(v);
@@ -122,6 +123,7 @@ private:
         else return "&out";
     }
     std::string num(double v);
+    std::string numf(float v);  // the shortest form that reads back to the same float
     std::string resultText(VkResult r);
     template <typename T> std::string describe(const T*) { return "{...}"; }
     std::string describe(const VkBufferCreateInfo* p);
