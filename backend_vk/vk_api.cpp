@@ -27,6 +27,9 @@ Status Vk::loadInstance(VkInstance instance, bool debugUtils) {
     LOCKSTEP_VK_INSTANCE_FUNCS(LOCKSTEP_X)
     if (debugUtils) { LOCKSTEP_VK_DEBUG_FUNCS(LOCKSTEP_X) }
 #undef LOCKSTEP_X
+#define LOCKSTEP_X(n) fns_.n = reinterpret_cast<PFN_vk##n>(vkGetInstanceProcAddr(instance, "vk" #n));  // optional
+    LOCKSTEP_VK_WSI_INSTANCE_FUNCS(LOCKSTEP_X)
+#undef LOCKSTEP_X
     return {};
 }
 
@@ -35,6 +38,9 @@ Status Vk::loadDevice(VkDevice device) {
     fns_.n = reinterpret_cast<PFN_vk##n>(fns_.GetDeviceProcAddr(device, "vk" #n));                    \
     if (!fns_.n) return Status::error("backend_vk: the device has no vk" #n);
     LOCKSTEP_VK_DEVICE_FUNCS(LOCKSTEP_X)
+#undef LOCKSTEP_X
+#define LOCKSTEP_X(n) fns_.n = reinterpret_cast<PFN_vk##n>(fns_.GetDeviceProcAddr(device, "vk" #n));  // optional
+    LOCKSTEP_VK_WSI_DEVICE_FUNCS(LOCKSTEP_X)
 #undef LOCKSTEP_X
     return {};
 }

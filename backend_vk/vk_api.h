@@ -19,6 +19,11 @@
 #include <vector>
 
 #include <vulkan/vulkan.h>
+// VK_KHR_xlib_surface without <X11/Xlib.h> (which #defines Status): Xlib's own typedefs.
+typedef struct _XDisplay Display;
+typedef unsigned long Window;
+typedef unsigned long VisualID;
+#include <vulkan/vulkan_xlib.h>
 
 #include "core/status.h"
 #include "core/trace.h"
@@ -32,6 +37,14 @@ namespace lockstep::backend_vk {
     X(GetPhysicalDeviceQueueFamilyProperties) X(GetPhysicalDeviceFormatProperties)                      \
     X(EnumerateDeviceExtensionProperties) X(CreateDevice) X(GetDeviceProcAddr)
 #define LOCKSTEP_VK_DEBUG_FUNCS(X) X(CreateDebugUtilsMessengerEXT) X(DestroyDebugUtilsMessengerEXT)
+// Window-system entry points (the viewer's presenter, backend_vk/vk_swapchain): loaded when the
+// instance / device has the extensions, null otherwise.
+#define LOCKSTEP_VK_WSI_INSTANCE_FUNCS(X)                                                               \
+    X(CreateXlibSurfaceKHR) X(DestroySurfaceKHR) X(GetPhysicalDeviceSurfaceSupportKHR)                 \
+    X(GetPhysicalDeviceSurfaceCapabilitiesKHR) X(GetPhysicalDeviceSurfaceFormatsKHR)
+#define LOCKSTEP_VK_WSI_DEVICE_FUNCS(X)                                                                 \
+    X(CreateSwapchainKHR) X(DestroySwapchainKHR) X(GetSwapchainImagesKHR) X(AcquireNextImageKHR)       \
+    X(QueuePresentKHR)
 #define LOCKSTEP_VK_DEVICE_FUNCS(X)                                                                     \
     X(DestroyDevice) X(GetDeviceQueue) X(DeviceWaitIdle) X(QueueSubmit) X(CreateFence) X(DestroyFence) \
     X(ResetFences) X(WaitForFences) X(CreateCommandPool) X(DestroyCommandPool)                         \
@@ -47,14 +60,16 @@ namespace lockstep::backend_vk {
     X(CmdBeginRenderPass) X(CmdEndRenderPass) X(CmdBindPipeline) X(CmdBindDescriptorSets)              \
     X(CmdBindVertexBuffers) X(CmdBindIndexBuffer) X(CmdDrawIndexed) X(CmdSetViewport)                  \
     X(CmdSetScissor) X(CmdSetDepthBias) X(CmdPipelineBarrier) X(CmdCopyBufferToImage)                 \
-    X(CmdCopyImageToBuffer)
+    X(CmdCopyImageToBuffer) X(CmdClearColorImage) X(CreateSemaphore) X(DestroySemaphore)
 
 struct VkApi {
 #define LOCKSTEP_X(n) PFN_vk##n n = nullptr;
     LOCKSTEP_VK_GLOBAL_FUNCS(LOCKSTEP_X)
     LOCKSTEP_VK_INSTANCE_FUNCS(LOCKSTEP_X)
     LOCKSTEP_VK_DEBUG_FUNCS(LOCKSTEP_X)
+    LOCKSTEP_VK_WSI_INSTANCE_FUNCS(LOCKSTEP_X)
     LOCKSTEP_VK_DEVICE_FUNCS(LOCKSTEP_X)
+    LOCKSTEP_VK_WSI_DEVICE_FUNCS(LOCKSTEP_X)
 #undef LOCKSTEP_X
 };
 
@@ -64,7 +79,7 @@ template <typename T> struct VkHandleName { static constexpr const char* value =
     X(Instance) X(PhysicalDevice) X(Device) X(Queue) X(CommandPool) X(CommandBuffer) X(Fence)          \
     X(RenderPass) X(DescriptorSetLayout) X(PipelineLayout) X(DescriptorPool) X(DescriptorSet)          \
     X(ShaderModule) X(Pipeline) X(Buffer) X(DeviceMemory) X(Image) X(ImageView) X(Framebuffer)        \
-    X(Sampler) X(DebugUtilsMessengerEXT)
+    X(Sampler) X(DebugUtilsMessengerEXT) X(SurfaceKHR) X(SwapchainKHR) X(Semaphore)
 #define LOCKSTEP_X(n) template <> struct VkHandleName<Vk##n> { static constexpr const char* value = "Vk" #n; };
 LOCKSTEP_VK_HANDLES(LOCKSTEP_X)
 #undef LOCKSTEP_X
@@ -85,9 +100,13 @@ public:
     LOCKSTEP_VK_GLOBAL_FUNCS(LOCKSTEP_X)
     LOCKSTEP_VK_INSTANCE_FUNCS(LOCKSTEP_X)
     LOCKSTEP_VK_DEBUG_FUNCS(LOCKSTEP_X)
+    LOCKSTEP_VK_WSI_INSTANCE_FUNCS(LOCKSTEP_X)
     LOCKSTEP_VK_DEVICE_FUNCS(LOCKSTEP_X)
+    LOCKSTEP_VK_WSI_DEVICE_FUNCS(LOCKSTEP_X)
 #undef LOCKSTEP_X
     bool hasDebugUtils() const { return fns_.CreateDebugUtilsMessengerEXT != nullptr; }
+    bool hasSurface() const { return fns_.CreateXlibSurfaceKHR != nullptr && fns_.GetPhysicalDeviceSurfaceSupportKHR != nullptr; }
+    bool hasSwapchain() const { return fns_.CreateSwapchainKHR != nullptr && fns_.QueuePresentKHR != nullptr; }
 
     // The trace name of a handle ("VkBuffer#4"), registering it when new.
     template <typename T> std::string handleName(T h) {

@@ -1,12 +1,7 @@
 // backend_vk/vk_swapchain.cpp — instance, xlib surface, device, swapchain, per-frame upload + present.
 #include "backend_vk/vk_swapchain.h"
 
-#include <vulkan/vulkan.h>
-// VK_KHR_xlib_surface without <X11/Xlib.h> (which #defines Status): Xlib's own typedefs.
-typedef struct _XDisplay Display;
-typedef unsigned long Window;
-typedef unsigned long VisualID;
-#include <vulkan/vulkan_xlib.h>
+#include "backend_vk/vk_api.h"  // every call through the dispatch table, as in the offscreen backend
 
 #include <algorithm>
 #include <cstring>
@@ -19,6 +14,7 @@ namespace lockstep::backend_vk {
 using core::Status;
 
 struct VkPresenter::Impl {
+    Vk vk;
     VkInstance instance = VK_NULL_HANDLE;
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     VkPhysicalDevice physical = VK_NULL_HANDLE;
@@ -43,22 +39,22 @@ struct VkPresenter::Impl {
     void* readbackPtr = nullptr;
 
     ~Impl() {
-        if (device) vkDeviceWaitIdle(device);
+        if (device) vk.DeviceWaitIdle(device);
         freeBuffers();
-        if (swapchain) vkDestroySwapchainKHR(device, swapchain, nullptr);
-        if (fence) vkDestroyFence(device, fence, nullptr);
-        if (acquired) vkDestroySemaphore(device, acquired, nullptr);
-        if (done) vkDestroySemaphore(device, done, nullptr);
-        if (pool) vkDestroyCommandPool(device, pool, nullptr);
-        if (device) vkDestroyDevice(device, nullptr);
-        if (surface) vkDestroySurfaceKHR(instance, surface, nullptr);
-        if (instance) vkDestroyInstance(instance, nullptr);
+        if (swapchain) vk.DestroySwapchainKHR(device, swapchain, nullptr);
+        if (fence) vk.DestroyFence(device, fence, nullptr);
+        if (acquired) vk.DestroySemaphore(device, acquired, nullptr);
+        if (done) vk.DestroySemaphore(device, done, nullptr);
+        if (pool) vk.DestroyCommandPool(device, pool, nullptr);
+        if (device) vk.DestroyDevice(device, nullptr);
+        if (surface) vk.DestroySurfaceKHR(instance, surface, nullptr);
+        if (instance) vk.DestroyInstance(instance, nullptr);
     }
 
     void freeBuffers() {
         for (auto [b, m] : {std::pair{&staging, &stagingMem}, std::pair{&readback, &readbackMem}}) {
-            if (*b) vkDestroyBuffer(device, *b, nullptr);
-            if (*m) vkFreeMemory(device, *m, nullptr);
+            if (*b) vk.DestroyBuffer(device, *b, nullptr);
+            if (*m) vk.FreeMemory(device, *m, nullptr);
             *b = VK_NULL_HANDLE;
             *m = VK_NULL_HANDLE;
         }
@@ -70,11 +66,11 @@ struct VkPresenter::Impl {
         VkBufferCreateInfo bi{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
         bi.size = size;
         bi.usage = usage;
-        VK_TRY(vkCreateBuffer(device, &bi, nullptr, &b));
+        VK_TRY(vk.CreateBuffer(device, &bi, nullptr, &b));
         VkMemoryRequirements req;
-        vkGetBufferMemoryRequirements(device, b, &req);
+        vk.GetBufferMemoryRequirements(device, b, &req);
         VkPhysicalDeviceMemoryProperties mp;
-        vkGetPhysicalDeviceMemoryProperties(physical, &mp);
+        vk.GetPhysicalDeviceMemoryProperties(physical, &mp);
         const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
         uint32_t type = UINT32_MAX;
         for (uint32_t i = 0; i < mp.memoryTypeCount; i++)
@@ -83,9 +79,9 @@ struct VkPresenter::Impl {
         VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         ai.allocationSize = req.size;
         ai.memoryTypeIndex = type;
-        VK_TRY(vkAllocateMemory(device, &ai, nullptr, &m));
-        VK_TRY(vkBindBufferMemory(device, b, m, 0));
-        VK_TRY(vkMapMemory(device, m, 0, size, 0, &ptr));
+        VK_TRY(vk.AllocateMemory(device, &ai, nullptr, &m));
+        VK_TRY(vk.BindBufferMemory(device, b, m, 0));
+        VK_TRY(vk.MapMemory(device, m, 0, size, 0, &ptr));
         return {};
     }
 
@@ -100,9 +96,9 @@ struct VkPresenter::Impl {
 
     // --- swapchain (re)creation: size from the surface, else from the framebuffer ---
     Status recreate(int fbW, int fbH) {
-        vkDeviceWaitIdle(device);
+        vk.DeviceWaitIdle(device);
         VkSurfaceCapabilitiesKHR caps;
-        VK_TRY(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface, &caps));
+        VK_TRY(vk.GetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface, &caps));
         VkExtent2D e = caps.currentExtent;
         if (e.width == UINT32_MAX) e = {uint32_t(fbW), uint32_t(fbH)};
         e.width = std::clamp(e.width, caps.minImageExtent.width, caps.maxImageExtent.width);
@@ -132,13 +128,13 @@ struct VkPresenter::Impl {
         ci.clipped = VK_TRUE;
         ci.oldSwapchain = swapchain;
         VkSwapchainKHR next = VK_NULL_HANDLE;
-        VK_TRY(vkCreateSwapchainKHR(device, &ci, nullptr, &next));
-        if (swapchain) vkDestroySwapchainKHR(device, swapchain, nullptr);
+        VK_TRY(vk.CreateSwapchainKHR(device, &ci, nullptr, &next));
+        if (swapchain) vk.DestroySwapchainKHR(device, swapchain, nullptr);
         swapchain = next;
         uint32_t n = 0;
-        VK_TRY(vkGetSwapchainImagesKHR(device, swapchain, &n, nullptr));
+        VK_TRY(vk.GetSwapchainImagesKHR(device, swapchain, &n, nullptr));
         images.resize(n);
-        VK_TRY(vkGetSwapchainImagesKHR(device, swapchain, &n, images.data()));
+        VK_TRY(vk.GetSwapchainImagesKHR(device, swapchain, &n, images.data()));
         extent = e;
         return {};
     }
@@ -150,6 +146,8 @@ VkPresenter::~VkPresenter() = default;
 Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::unique_ptr<VkPresenter>& out) {
     std::unique_ptr<VkPresenter> p(new VkPresenter);
     Impl& m = *p->impl_;
+    Vk& vk = m.vk;
+    LOCKSTEP_TRY(vk.loadGlobal());
     // --- 1. instance with the surface extensions ---
     const char* exts[] = {VK_KHR_SURFACE_EXTENSION_NAME, VK_KHR_XLIB_SURFACE_EXTENSION_NAME};
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -159,31 +157,33 @@ Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::uniqu
     ici.pApplicationInfo = &app;
     ici.enabledExtensionCount = 2;
     ici.ppEnabledExtensionNames = exts;
-    VK_TRY(vkCreateInstance(&ici, nullptr, &m.instance));
+    VK_TRY(vk.CreateInstance(&ici, nullptr, &m.instance));
+    LOCKSTEP_TRY(vk.loadInstance(m.instance, false));
+    if (!vk.hasSurface()) return Status::error("backend_vk: presenter: the instance has no VK_KHR_xlib_surface");
     // --- 2. surface of the X11 window ---
     VkXlibSurfaceCreateInfoKHR sci{VK_STRUCTURE_TYPE_XLIB_SURFACE_CREATE_INFO_KHR};
     sci.dpy = static_cast<Display*>(x11Display);
     sci.window = Window(x11Window);
-    VK_TRY(vkCreateXlibSurfaceKHR(m.instance, &sci, nullptr, &m.surface));
+    VK_TRY(vk.CreateXlibSurfaceKHR(m.instance, &sci, nullptr, &m.surface));
     // --- 3. physical device (llvmpipe first, as VkBackend) and a queue that transfers and presents ---
     uint32_t n = 0;
-    VK_TRY(vkEnumeratePhysicalDevices(m.instance, &n, nullptr));
+    VK_TRY(vk.EnumeratePhysicalDevices(m.instance, &n, nullptr));
     std::vector<VkPhysicalDevice> devs(n);
-    VK_TRY(vkEnumeratePhysicalDevices(m.instance, &n, devs.data()));
-    std::stable_sort(devs.begin(), devs.end(), [](VkPhysicalDevice a, VkPhysicalDevice b) {
+    VK_TRY(vk.EnumeratePhysicalDevices(m.instance, &n, devs.data()));
+    std::stable_sort(devs.begin(), devs.end(), [&vk](VkPhysicalDevice a, VkPhysicalDevice b) {
         VkPhysicalDeviceProperties pa, pb;
-        vkGetPhysicalDeviceProperties(a, &pa);
-        vkGetPhysicalDeviceProperties(b, &pb);
+        vk.GetPhysicalDeviceProperties(a, &pa);
+        vk.GetPhysicalDeviceProperties(b, &pb);
         return std::strstr(pa.deviceName, "llvmpipe") && !std::strstr(pb.deviceName, "llvmpipe");
     });
     for (VkPhysicalDevice d : devs) {
         uint32_t qn = 0;
-        vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, nullptr);
+        vk.GetPhysicalDeviceQueueFamilyProperties(d, &qn, nullptr);
         std::vector<VkQueueFamilyProperties> q(qn);
-        vkGetPhysicalDeviceQueueFamilyProperties(d, &qn, q.data());
+        vk.GetPhysicalDeviceQueueFamilyProperties(d, &qn, q.data());
         for (uint32_t i = 0; i < qn && !m.physical; i++) {
             VkBool32 present = VK_FALSE;
-            vkGetPhysicalDeviceSurfaceSupportKHR(d, i, m.surface, &present);
+            vk.GetPhysicalDeviceSurfaceSupportKHR(d, i, m.surface, &present);
             if (present && (q[i].queueFlags & (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_TRANSFER_BIT))) {
                 m.physical = d;
                 m.family = i;
@@ -192,7 +192,7 @@ Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::uniqu
         if (m.physical) break;
     }
     if (!m.physical) return Status::error("backend_vk: presenter: no Vulkan device can present to this X11 window");
-    vkGetPhysicalDeviceProperties(m.physical, &m.props);
+    vk.GetPhysicalDeviceProperties(m.physical, &m.props);
     // --- 4. device with VK_KHR_swapchain ---
     const float prio = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -205,13 +205,15 @@ Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::uniqu
     dci.pQueueCreateInfos = &qci;
     dci.enabledExtensionCount = 1;
     dci.ppEnabledExtensionNames = devExts;
-    VK_TRY(vkCreateDevice(m.physical, &dci, nullptr, &m.device));
-    vkGetDeviceQueue(m.device, m.family, 0, &m.queue);
+    VK_TRY(vk.CreateDevice(m.physical, &dci, nullptr, &m.device));
+    LOCKSTEP_TRY(vk.loadDevice(m.device));
+    if (!vk.hasSwapchain()) return Status::error("backend_vk: presenter: the device has no VK_KHR_swapchain");
+    vk.GetDeviceQueue(m.device, m.family, 0, &m.queue);
     // --- 5. surface format: UNORM bytes as they are (no sRGB encoding) ---
     uint32_t fn = 0;
-    VK_TRY(vkGetPhysicalDeviceSurfaceFormatsKHR(m.physical, m.surface, &fn, nullptr));
+    VK_TRY(vk.GetPhysicalDeviceSurfaceFormatsKHR(m.physical, m.surface, &fn, nullptr));
     std::vector<VkSurfaceFormatKHR> formats(fn);
-    VK_TRY(vkGetPhysicalDeviceSurfaceFormatsKHR(m.physical, m.surface, &fn, formats.data()));
+    VK_TRY(vk.GetPhysicalDeviceSurfaceFormatsKHR(m.physical, m.surface, &fn, formats.data()));
     bool found = false;
     for (VkFormat want : {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM})
         for (const auto& f : formats)
@@ -221,23 +223,23 @@ Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::uniqu
     VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     pci.queueFamilyIndex = m.family;
-    VK_TRY(vkCreateCommandPool(m.device, &pci, nullptr, &m.pool));
+    VK_TRY(vk.CreateCommandPool(m.device, &pci, nullptr, &m.pool));
     VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     cai.commandPool = m.pool;
     cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     cai.commandBufferCount = 1;
-    VK_TRY(vkAllocateCommandBuffers(m.device, &cai, &m.cmd));
+    VK_TRY(vk.AllocateCommandBuffers(m.device, &cai, &m.cmd));
     VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    VK_TRY(vkCreateSemaphore(m.device, &sem, nullptr, &m.acquired));
-    VK_TRY(vkCreateSemaphore(m.device, &sem, nullptr, &m.done));
+    VK_TRY(vk.CreateSemaphore(m.device, &sem, nullptr, &m.acquired));
+    VK_TRY(vk.CreateSemaphore(m.device, &sem, nullptr, &m.done));
     VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VK_TRY(vkCreateFence(m.device, &fci, nullptr, &m.fence));
+    VK_TRY(vk.CreateFence(m.device, &fci, nullptr, &m.fence));
     out = std::move(p);
     return {};
 }
 
 namespace {
-void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess, VkAccessFlags dstAccess) {
+void barrier(Vk& vk, VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess, VkAccessFlags dstAccess) {
     VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
     b.srcAccessMask = srcAccess;
     b.dstAccessMask = dstAccess;
@@ -246,12 +248,13 @@ void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayo
     b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = image;
     b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
+    vk.CmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 }  // namespace
 
 Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Image* shot, bool& presented) {
     Impl& m = *impl_;
+    Vk& vk = m.vk;
     presented = false;
     if (fbW <= 0 || fbH <= 0) return {};  // minimised: nothing to show
     if (!m.swapchain || m.extent.width != uint32_t(fbW) || m.extent.height != uint32_t(fbH)) LOCKSTEP_TRY(m.recreate(fbW, fbH));
@@ -259,7 +262,7 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
     if (shot && !m.canReadBack) return Status::error("backend_vk: presenter: the surface's images cannot be read back (no TRANSFER_SRC usage)");
 
     uint32_t index = 0;
-    VkResult r = vkAcquireNextImageKHR(m.device, m.swapchain, UINT64_MAX, m.acquired, VK_NULL_HANDLE, &index);
+    VkResult r = vk.AcquireNextImageKHR(m.device, m.swapchain, UINT64_MAX, m.acquired, VK_NULL_HANDLE, &index);
     if (r == VK_ERROR_OUT_OF_DATE_KHR) {  // resized between our size check and the acquire: next frame
         LOCKSTEP_TRY(m.recreate(fbW, fbH));
         return {};
@@ -282,38 +285,38 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
         }
 
     VkImage image = m.images[index];
-    VK_TRY(vkResetCommandBuffer(m.cmd, 0));
+    VK_TRY(vk.ResetCommandBuffer(m.cmd, 0));
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_TRY(vkBeginCommandBuffer(m.cmd, &bi));
-    barrier(m.cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
+    VK_TRY(vk.BeginCommandBuffer(m.cmd, &bi));
+    barrier(vk, m.cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
     if (w < m.extent.width || h < m.extent.height) {
         const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
         const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(m.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
-        barrier(m.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
+        vk.CmdClearColorImage(m.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
+        barrier(vk, m.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_ACCESS_TRANSFER_WRITE_BIT);
     }
     VkBufferImageCopy region{};
     region.bufferRowLength = w;
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {w, h, 1};
-    if (w && h) vkCmdCopyBufferToImage(m.cmd, m.staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    if (w && h) vk.CmdCopyBufferToImage(m.cmd, m.staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
     if (shot) {
-        barrier(m.cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+        barrier(vk, m.cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
         layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        vkCmdCopyImageToBuffer(m.cmd, image, layout, m.readback, 1, &region);
+        vk.CmdCopyImageToBuffer(m.cmd, image, layout, m.readback, 1, &region);
         VkBufferMemoryBarrier bb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
         bb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
         bb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
         bb.srcQueueFamilyIndex = bb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         bb.buffer = m.readback;
         bb.size = VK_WHOLE_SIZE;
-        vkCmdPipelineBarrier(m.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &bb, 0, nullptr);
+        vk.CmdPipelineBarrier(m.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &bb, 0, nullptr);
     }
-    barrier(m.cmd, image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0);
-    VK_TRY(vkEndCommandBuffer(m.cmd));
+    barrier(vk, m.cmd, image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0);
+    VK_TRY(vk.EndCommandBuffer(m.cmd));
 
     const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
@@ -324,9 +327,9 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
     si.pCommandBuffers = &m.cmd;
     si.signalSemaphoreCount = 1;
     si.pSignalSemaphores = &m.done;
-    VK_TRY(vkResetFences(m.device, 1, &m.fence));
-    VK_TRY(vkQueueSubmit(m.queue, 1, &si, m.fence));
-    VK_TRY(vkWaitForFences(m.device, 1, &m.fence, VK_TRUE, UINT64_MAX));
+    VK_TRY(vk.ResetFences(m.device, 1, &m.fence));
+    VK_TRY(vk.QueueSubmit(m.queue, 1, &si, m.fence));
+    VK_TRY(vk.WaitForFences(m.device, 1, &m.fence, VK_TRUE, UINT64_MAX));
     if (shot) {
         shot->resize(int(w), int(h));
         const auto* src = static_cast<const std::uint8_t*>(m.readbackPtr);
@@ -343,7 +346,7 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
     pi.swapchainCount = 1;
     pi.pSwapchains = &m.swapchain;
     pi.pImageIndices = &index;
-    r = vkQueuePresentKHR(m.queue, &pi);
+    r = vk.QueuePresentKHR(m.queue, &pi);
     if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) {
         LOCKSTEP_TRY(m.recreate(fbW, fbH));
     } else if (r != VK_SUCCESS) {
