@@ -12,6 +12,10 @@ using core::Status;
 
 namespace {
 
+// The device extensions GL semantics need (checked, then enabled).
+const char* const kRequired[] = {VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME,
+                                 VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME};
+
 bool hasExtension(const std::vector<VkExtensionProperties>& list, const char* name) {
     for (const auto& e : list)
         if (std::strcmp(e.extensionName, name) == 0) return true;
@@ -122,16 +126,14 @@ Status VkContext::pickPhysicalDevice(Vk& vk, const std::string& deviceHint) {
     return {};
 }
 
-Status VkContext::createDevice(Vk& vk) {
-    // --- 3. device: graphics queue; provoking vertex LAST, depth clip control, Bresenham lines;
-    //        large points, wide lines, non-solid fill ---
+// What legacy GL needs of the device: provoking vertex LAST, depth clip control, Bresenham lines;
+// large points, wide lines, non-solid fill, clip distances. Fills `limits`.
+Status VkContext::checkDevice(Vk& vk) {
     uint32_t extCount = 0;
     vk.EnumerateDeviceExtensionProperties(physical, nullptr, &extCount, nullptr);
     std::vector<VkExtensionProperties> exts(extCount);
     vk.EnumerateDeviceExtensionProperties(physical, nullptr, &extCount, exts.data());
-    const char* required[] = {VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME,
-                              VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME};
-    for (const char* e : required)
+    for (const char* e : kRequired)
         if (!hasExtension(exts, e)) return Status::error(std::string("backend_vk: device ") + props.deviceName + " lacks " + e);
 
     VkPhysicalDeviceProvokingVertexFeaturesEXT pvF{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
@@ -157,7 +159,12 @@ Status VkContext::createDevice(Vk& vk) {
     limits.maxPointSize = props.limits.pointSizeRange[1];
     limits.minLineWidth = props.limits.lineWidthRange[0];
     limits.maxLineWidth = props.limits.lineWidthRange[1];
+    return {};
+}
 
+// The device with a graphics queue and those features on.
+Status VkContext::createDevice(Vk& vk) {
+    LOCKSTEP_TRY(checkDevice(vk));
     uint32_t qfCount = 0;
     vk.GetPhysicalDeviceQueueFamilyProperties(physical, &qfCount, nullptr);
     std::vector<VkQueueFamilyProperties> qfs(qfCount);
@@ -190,8 +197,8 @@ Status VkContext::createDevice(Vk& vk) {
     dci.pNext = &on;
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
-    dci.enabledExtensionCount = uint32_t(std::size(required));
-    dci.ppEnabledExtensionNames = required;
+    dci.enabledExtensionCount = uint32_t(std::size(kRequired));
+    dci.ppEnabledExtensionNames = kRequired;
     VK_TRY(vk.CreateDevice(physical, &dci, nullptr, &device));
     LOCKSTEP_TRY(vk.loadDevice(device));
     vk.GetDeviceQueue(device, queueFamily, 0, &queue);

@@ -45,6 +45,7 @@ struct VkContext {
 private:
     core::Status createInstance(Vk& vk, bool validation);
     core::Status pickPhysicalDevice(Vk& vk, const std::string& deviceHint);
+    core::Status checkDevice(Vk& vk);
     core::Status createDevice(Vk& vk);
 };
 
