@@ -1,6 +1,7 @@
 // backend_gl/gl_backend.cpp — the frame, issued as the manual's GL calls.
 #include "backend_gl/gl_backend.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -184,6 +185,7 @@ struct GlBackend::Impl {
     GLuint fbo = 0, colorRb = 0, depthRb = 0;
     int targetW = 0, targetH = 0;
     bool drawn = false;
+    core::FrameTiming timing;  // of the last draw() / readback()
     std::unordered_map<core::MeshId, MeshBuffers> buffers;
     std::unordered_map<std::uint64_t, GLuint> textures;  // by core::Texture::id
     GLuint tempTexture = 0;                              // a texture with id 0, for one draw
@@ -564,9 +566,22 @@ void GlBackend::setTrace(core::Trace* trace) {
     if (impl_->ctx) impl_->ctx->trace = trace;
 }
 
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+bool GlBackend::lastTiming(core::FrameTiming& out) const {
+    out = impl_->timing;
+    return true;
+}
+
 Status GlBackend::draw(const core::Frame& f) {
     Impl& m = *impl_;
     Gl& gl = m.gl;
+    const auto t0 = std::chrono::steady_clock::now();
+    m.timing.issueMs = m.timing.waitMs = -1;
     if (f.width <= 0 || f.height <= 0 || f.width > m.maxRenderbuffer || f.height > m.maxRenderbuffer)
         return Status::error("backend_gl: frame size " + std::to_string(f.width) + "x" + std::to_string(f.height) +
                              " is outside 1.." + std::to_string(m.maxRenderbuffer) + " (GL_MAX_RENDERBUFFER_SIZE)");
@@ -607,7 +622,10 @@ Status GlBackend::draw(const core::Frame& f) {
     if (core::Trace* t = gl.trace()) t->endNode();
     m.popAll();
     LOCKSTEP_TRY(s);
+    m.timing.issueMs = msSince(t0);
+    const auto t1 = std::chrono::steady_clock::now();
     gl.Finish();
+    m.timing.waitMs = msSince(t1);
     LOCKSTEP_TRY(m.check("end of frame"));
     m.drawn = true;
     return {};
@@ -617,6 +635,8 @@ Status GlBackend::readback(core::Image& out) {
     Impl& m = *impl_;
     Gl& gl = m.gl;
     if (!m.drawn) return Status::error("backend_gl: readback before a successful draw()");
+    const auto t0 = std::chrono::steady_clock::now();
+    m.timing.copyMs = m.timing.convertMs = -1;
     LOCKSTEP_TRY(m.ctx->makeCurrent());
     const int w = m.targetW, h = m.targetH;
     std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4);
@@ -626,7 +646,10 @@ Status GlBackend::readback(core::Image& out) {
     gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     gl.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
     LOCKSTEP_TRY(m.check("glReadPixels"));
+    m.timing.copyMs = msSince(t0);
+    const auto t1 = std::chrono::steady_clock::now();
     core::imageFromBottomUp(w, h, rgba.data(), depth.data(), 8, out);  // GL rows are bottom-to-top
+    m.timing.convertMs = msSince(t1);
     return {};
 }
 

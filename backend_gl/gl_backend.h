@@ -95,6 +95,8 @@ public:
     // GL_RGBA / GL_UNSIGNED_BYTE, depth as GL_DEPTH_COMPONENT / GL_UNSIGNED_INT converted by
     // core::depthFromUnorm24(v >> 8); rows flipped to top-to-bottom. Error before any draw().
     core::Status readback(core::Image& out) override;
+    // issue = draw() up to glFinish, wait = glFinish, copy = both glReadPixels, convert = flip + depth.
+    bool lastTiming(core::FrameTiming& out) const override;
 
     // Records every GL/GLU call from now on into `trace` (null stops recording). Not owned.
     void setTrace(core::Trace* trace);

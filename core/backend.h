@@ -19,6 +19,16 @@ struct DeviceInfo {
     std::string driver;    // "osmesa", "egl", "egl-zink", "lavapipe" ...
 };
 
+// Optional (for `lockstep bench`): where the wall-clock time of the last draw() and readback()
+// went, in milliseconds; negative = not measured by this backend.
+struct FrameTiming {
+    double issueMs = -1;    // draw(): entry until the work is handed over (GL: every call before
+                            // glFinish; VK: recording + vkQueueSubmit)
+    double waitMs = -1;     // draw(): glFinish / the fence wait
+    double copyMs = -1;     // readback(): glReadPixels / the copy submission and its wait
+    double convertMs = -1;  // readback(): conversion into the Image (row flip, depth)
+};
+
 class Backend {
 public:
     virtual ~Backend() = default;
@@ -28,6 +38,8 @@ public:
     virtual Status draw(const Frame& frame) = 0;
     // Copies colour and depth of the last draw into `out` (resized to the frame's size).
     virtual Status readback(Image& out) = 0;
+    // The split of the last draw() / readback() if this backend measures it (default: false).
+    virtual bool lastTiming(FrameTiming& out) const { (void)out; return false; }
 
     Status render(const Frame& frame, Image& out) {
         LOCKSTEP_TRY(draw(frame));
