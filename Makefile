@@ -34,7 +34,7 @@ install: build-lockstep
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
 bench: build
-	./scripts/bench.sh $(BUILD) docs/bench.md
+	./scripts/bench.sh $(BUILD) docs/performance.md
 
 # libFuzzer harnesses of the glTF/GLB, 3DS and case readers, FUZZ_SECONDS each (tests/fuzz/run.sh).
 FUZZ_SECONDS ?= 60

@@ -28,3 +28,5 @@ if(NOT LOCKSTEP_GIT_DESCRIBE)
 endif()
 target_compile_definitions(lockstep PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LOCKSTEP_GIT_DESCRIBE="${LOCKSTEP_GIT_DESCRIBE}")
 target_sources(lockstep PRIVATE cmd_trace.cpp trace_format.cpp)
+# `lockstep bench`: child process per configuration, workloads and report (docs/bench.md).
+target_sources(lockstep PRIVATE cmd_bench.cpp ${PROJECT_SOURCE_DIR}/bench/workloads.cpp ${PROJECT_SOURCE_DIR}/bench/report.cpp)

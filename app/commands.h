@@ -21,5 +21,6 @@ void addInfo(CLI::App& app, int& result);
 void addAnim(CLI::App& app, int& result);
 void addExplain(CLI::App& app, int& result);  // what a case teaches: manual section, GL calls, Vulkan mechanisms, agreement
 void addTrace(CLI::App& app, int& result);  // every API call of one frame (app/cmd_trace.cpp)
+void addBench(CLI::App& app, int& result);  // frame times of every backend configuration (docs/bench.md)
 
 }  // namespace lockstep::app

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     lockstep::app::addAnim(app, result);
     lockstep::app::addExplain(app, result);
     lockstep::app::addTrace(app, result);
+    lockstep::app::addBench(app, result);
 #ifdef LOCKSTEP_VIEWER
     lockstep::app::addView(app, result);
 #endif

@@ -15,9 +15,12 @@ pkgs=(
   xvfb xauth python3
   python3-yaml
   gfxreconstruct
+  gnuplot-nox
 )
 # `make fuzz-readers` only (not make test): clang with libFuzzer and the sanitizer runtimes.
 if [ "${1:-}" = --fuzz ]; then pkgs+=(clang-14 libclang-rt-14-dev); fi
+# scripts/perf-profile.sh only: the profiler.
+if [ "${1:-}" = --perf ]; then pkgs+=(linux-perf); fi
 
 missing=()
 for p in "${pkgs[@]}"; do

@@ -98,3 +98,7 @@ add_test(NAME trace.apitrace COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace
 add_test(NAME trace.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_cli.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/trace-cli ${PROJECT_SOURCE_DIR})
 set_tests_properties(trace.golden trace.apitrace trace.cli PROPERTIES ENVIRONMENT "${_env}")
 set_tests_properties(trace.apitrace PROPERTIES SKIP_RETURN_CODE 77)
+
+# `lockstep bench --quick`: every configuration produces numbers (results.json checked).
+add_test(NAME bench.quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_quick.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/bench-quick)
+set_tests_properties(bench.quick PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 120 RUN_SERIAL TRUE)

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Profiles one heavy model with `perf` (Debian linux-perf) on llvmpipe GL and on Lockstep's Vulkan
+# backend, and writes the top costs per backend as Markdown (included by
+# `lockstep bench --doc` as the "Profile" section of docs/performance.md).
+# Usage: scripts/perf-profile.sh [BUILD_DIR] [OUT.md] [MODEL] [REPS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}; out=${2:-bench/perf-profile.md}; model=${3:-dump-truck}; reps=${4:-200}
+bin=$build/app/lockstep
+[ -x "$bin" ] || { echo "perf-profile.sh: $bin not found: run 'make build' first" >&2; exit 2; }
+command -v perf >/dev/null || { echo "perf-profile.sh: perf not found: scripts/install-deps.sh --perf" >&2; exit 2; }
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$tmp/xdg}; mkdir -p "$XDG_RUNTIME_DIR"; chmod 700 "$XDG_RUNTIME_DIR"
+threads=${LP_NUM_THREADS:-2}
+{
+  echo "Produced by \`scripts/perf-profile.sh $build $out $model $reps\` on $(date -u '+%Y-%m-%d %H:%M UTC'): \`perf record -F 999\`"
+  echo "(all threads of the child process: the backend, the driver and its raster threads) while \`lockstep bench\` renders"
+  echo "model/$model $reps times per configuration (draw + readback each), LP_NUM_THREADS=$threads; \`perf report --no-children\`,"
+  echo "self time, by shared object and by symbol (top 15, ≥ 0.5 %). \`[unknown]\` in a JIT'ed DSO is LLVM-generated shader/raster code."
+  echo
+} >"$tmp/out.md"
+for cfg in osmesa-model vk zink-model; do
+  perf record -q -F 999 -o "$tmp/$cfg.data" -- "$bin" bench --threads "$threads" --configs "$cfg" --workloads "model/$model" \
+    --reps "$reps" --warmup 3 --no-plots --out "$tmp/$cfg" >"$tmp/$cfg.log" 2>&1 || { echo "perf-profile.sh: $cfg failed:" >&2; cat "$tmp/$cfg.log" >&2; exit 1; }
+  med=$(python3 -c "import json,sys; r=json.load(open('$tmp/$cfg/results.json')); x=r['results'][0]; print('%.2f ms draw, %.2f ms readback (medians, under perf)'%(x['draw']['median'],x['read']['median']))")
+  {
+    echo "### \`$cfg\`: $med"
+    echo
+    echo "By shared object:"
+    echo
+    echo '```'
+    perf report -i "$tmp/$cfg.data" --no-children --sort dso --stdio --percent-limit 1 2>/dev/null | grep -v '^#' | grep -v '^$' | head -12
+    echo '```'
+    echo
+    echo "By symbol:"
+    echo
+    echo '```'
+    perf report -i "$tmp/$cfg.data" --no-children --sort dso,sym --stdio --percent-limit 0.5 2>/dev/null | grep -v '^#' | grep -v '^$' | head -15 | cut -c1-140
+    echo '```'
+    echo
+  } >>"$tmp/out.md"
+done
+mkdir -p "$(dirname "$out")"
+cp "$tmp/out.md" "$out.tmp" && mv "$out.tmp" "$out"
+echo "wrote $out"
