@@ -523,6 +523,7 @@ int runFrom(const BenchArgs& a) {
     }
     if (!results.is_object() || !results.contains("results")) { std::fprintf(stderr, "lockstep bench: --from '%s': no \"results\" array\n", a.from.c_str()); return kBadInput; }
     bench::analyse(results);
+    results["reported_from"] = a.from;
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
     if (core::Status s = bench::writeReport(results, a.out, a.doc, a.profile); !s) { std::fprintf(stderr, "%s\n", s.message().c_str()); return kOutput; }

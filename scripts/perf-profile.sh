@@ -5,7 +5,7 @@
 # Usage: scripts/perf-profile.sh [BUILD_DIR] [OUT.md] [MODEL] [REPS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${1:-build}; out=${2:-bench/perf-profile.md}; model=${3:-dump-truck}; reps=${4:-200}
+build=${1:-build}; out=${2:-bench/perf-profile.md}; model=${3:-dump-truck}; reps=${4:-1000}
 bin=$build/app/lockstep
 [ -x "$bin" ] || { echo "perf-profile.sh: $bin not found: run 'make build' first" >&2; exit 2; }
 command -v perf >/dev/null || { echo "perf-profile.sh: perf not found: scripts/install-deps.sh --perf" >&2; exit 2; }
@@ -16,7 +16,8 @@ threads=${LP_NUM_THREADS:-2}
   echo "Produced by \`scripts/perf-profile.sh $build $out $model $reps\` on $(date -u '+%Y-%m-%d %H:%M UTC'): \`perf record -F 999\`"
   echo "(all threads of the child process: the backend, the driver and its raster threads) while \`lockstep bench\` renders"
   echo "model/$model $reps times per configuration (draw + readback each), LP_NUM_THREADS=$threads; \`perf report --no-children\`,"
-  echo "self time, by shared object and by symbol (top 15, ≥ 0.5 %). \`[unknown]\` in a JIT'ed DSO is LLVM-generated shader/raster code."
+  echo "self time, by shared object and by named symbol (top 15, ≥ 0.3 %). \`[JIT] tid N\` is llvmpipe/lavapipe's LLVM-generated vertex, setup and fragment code."
+  echo "The samples include the child's start-up (dynamic linking, LLVM compiling the shaders): the run is long so that they weigh little."
   echo
 } >"$tmp/out.md"
 for cfg in osmesa-model vk zink-model; do
@@ -32,10 +33,11 @@ for cfg in osmesa-model vk zink-model; do
     perf report -i "$tmp/$cfg.data" --no-children --sort dso --stdio --percent-limit 1 2>/dev/null | grep -v '^#' | grep -v '^$' | head -12
     echo '```'
     echo
-    echo "By symbol:"
+    echo "By symbol, the named ones (Debian's Mesa has no symbols: its code shows above only as a shared object; JIT code has none):"
     echo
     echo '```'
-    perf report -i "$tmp/$cfg.data" --no-children --sort dso,sym --stdio --percent-limit 0.5 2>/dev/null | grep -v '^#' | grep -v '^$' | head -15 | cut -c1-140
+    perf report -i "$tmp/$cfg.data" --no-children --sort dso,sym --stdio --percent-limit 0.3 2>/dev/null | grep -v '^#' | grep -v '^$' \
+      | grep -v '\[\.\] 0x0000' | head -15 | cut -c1-150
     echo '```'
     echo
   } >>"$tmp/out.md"
