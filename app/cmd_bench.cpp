@@ -514,6 +514,7 @@ int runParent(const BenchArgs& a) {
 
 int runFrom(const BenchArgs& a) {
     std::ifstream in(a.from);
+    if (!in) { std::fprintf(stderr, "lockstep bench: --from '%s': cannot open (%s)\n", a.from.c_str(), std::strerror(errno)); return kBadInput; }
     Json results;
     try {
         in >> results;
