@@ -6,6 +6,7 @@
 #include "backend_vk/vk_backend.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -113,6 +114,7 @@ struct VkBackend::Impl {
     std::vector<VkDescriptorPool> texturePools;            // 64 sets each, added when full
     uint32_t texturePoolUsed = 0;
     ImageGpu dummyTexture;                                 // bound for untextured draws (1x1 white)
+    core::FrameTiming timing;                              // of the last draw() / readback()
 
     ~Impl() { destroy(); }
 
@@ -406,7 +408,10 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     }
     LOCKSTEP_TRY(record(frame, recs));
     // Submit and wait (the render pass leaves colour and depth in TRANSFER_SRC_OPTIMAL).
-    LOCKSTEP_TRY(res.submitAndWait(res.frameCmd));
+    LOCKSTEP_TRY(res.submit(res.frameCmd));
+    const auto submitted = std::chrono::steady_clock::now();
+    LOCKSTEP_TRY(res.wait());
+    timing.waitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
     haveFrame = true;
     return {};
 }
@@ -545,10 +550,12 @@ Status VkBackend::Impl::readback(core::Image& out) {
     vk.CmdPipelineBarrier(res.readCmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 2, toHost, 0, nullptr);
     VK_TRY(vk.EndCommandBuffer(res.readCmd));
     LOCKSTEP_TRY(res.submitAndWait(res.readCmd));
+    const auto copied = std::chrono::steady_clock::now();
 
     // Vulkan memory row 0 is GL's bottom row (positive viewport height); depth words are X8_D24.
     core::imageFromBottomUp(width, height, static_cast<const std::uint8_t*>(colorReadback.mapped),
                             static_cast<const std::uint32_t*>(depthReadback.mapped), 0, out);
+    timing.convertMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - copied).count();
     return {};
 }
 
@@ -573,12 +580,26 @@ void VkBackend::setTrace(core::Trace* trace) { impl_->vk.setTrace(trace); }
 
 Status VkBackend::draw(const core::Frame& frame) {
     core::TracePhaseScope phase(impl_->vk.trace(), core::TracePhase::Frame);
-    return impl_->drawFrame(frame);
+    const auto t0 = std::chrono::steady_clock::now();
+    impl_->timing = core::FrameTiming{};
+    Status s = impl_->drawFrame(frame);
+    // issue = everything before the fence wait (checks, plan, caches, recording, vkQueueSubmit)
+    if (s) impl_->timing.issueMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() - impl_->timing.waitMs;
+    return s;
 }
 
 Status VkBackend::readback(core::Image& out) {
     core::TracePhaseScope phase(impl_->vk.trace(), core::TracePhase::Frame);
-    return impl_->readback(out);
+    const auto t0 = std::chrono::steady_clock::now();
+    Status s = impl_->readback(out);
+    // copy = recording, submitting and waiting for the image -> buffer copies
+    if (s) impl_->timing.copyMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() - impl_->timing.convertMs;
+    return s;
+}
+
+bool VkBackend::lastTiming(core::FrameTiming& out) const {
+    out = impl_->timing;
+    return true;
 }
 
 std::size_t VkBackend::validationMessageCount() const { return impl_->ctx.messages.size(); }

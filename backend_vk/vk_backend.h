@@ -43,6 +43,9 @@ public:
     // Records the image -> host buffer copies of colour and depth in a second command buffer,
     // submits, waits, converts into `out` (as glReadPixels follows GL's glFinish).
     core::Status readback(core::Image& out) override;
+    // issue (checks, plan, caches, recording, submit), fence wait, copy (readback submission and
+    // wait), convert (row flip, depth) of the last draw() / readback(), in milliseconds.
+    bool lastTiming(core::FrameTiming& out) const override;
 
     // When set, every Vulkan call the backend makes (through backend_vk/vk_api) is appended, with
     // its result and created handle, grouped by scene node (Trace::beginNode per draw); calls that

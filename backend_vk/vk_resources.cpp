@@ -140,14 +140,18 @@ Status VkResources::uploadTexture(int w, int h, const std::uint8_t* rgba, ImageG
     return {};
 }
 
-Status VkResources::submitAndWait(VkCommandBuffer c) {
+Status VkResources::submit(VkCommandBuffer c) {
     Vk& vk = *vk_;
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     si.commandBufferCount = 1;
     si.pCommandBuffers = &c;
     VK_TRY(vk.ResetFences(ctx_->device, 1, &fence_));
     VK_TRY(vk.QueueSubmit(ctx_->queue, 1, &si, fence_));
-    VK_TRY(vk.WaitForFences(ctx_->device, 1, &fence_, VK_TRUE, UINT64_MAX));
+    return {};
+}
+
+Status VkResources::wait() {
+    VK_TRY(vk_->WaitForFences(ctx_->device, 1, &fence_, VK_TRUE, UINT64_MAX));
     return {};
 }
 

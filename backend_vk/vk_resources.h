@@ -57,8 +57,13 @@ public:
     // SHADER_READ_ONLY_OPTIMAL. Submits on uploadCmd and waits.
     core::Status uploadTexture(int w, int h, const std::uint8_t* rgba, ImageGpu& out);
 
-    // Submits one recorded command buffer and waits for it on the fence.
-    core::Status submitAndWait(VkCommandBuffer c);
+    // Submits one recorded command buffer (submit) and waits for it on the fence (wait).
+    core::Status submit(VkCommandBuffer c);
+    core::Status wait();
+    core::Status submitAndWait(VkCommandBuffer c) {
+        LOCKSTEP_TRY(submit(c));
+        return wait();
+    }
 
 private:
     Vk* vk_ = nullptr;

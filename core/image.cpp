@@ -267,7 +267,9 @@ Status readColorPng(const std::string& path, Image& out) {
 namespace lockstep::core {
 
 void imageFromBottomUp(int w, int h, const std::uint8_t* rgba, const std::uint32_t* depth, int depthShift, Image& out) {
-    out.resize(w, h);
+    // Every pixel is written below, so an image of the right size is reused as it is (refilling it
+    // first showed up in perf: bench/perf-profile.md).
+    if (out.width != w || out.height != h || out.rgba.size() != std::size_t(w) * h * 4 || out.depth.size() != std::size_t(w) * h) out.resize(w, h);
     const std::size_t row = std::size_t(w) * 4;
     for (int y = 0; y < h; ++y) {
         const std::size_t src = std::size_t(h - 1 - y);
