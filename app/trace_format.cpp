@@ -284,7 +284,8 @@ td.node{background:#f6f6f6;font-weight:600;width:12em;word-break:break-word}
     };
 
     for (core::TracePhase phase : {core::TracePhase::Setup, core::TracePhase::Frame}) {
-        o += std::string("<h2>") + (phase == core::TracePhase::Setup ? "Set-up (context, device, pipelines, uploads, anything kept across frames)"
+        o += std::string(phase == core::TracePhase::Setup ? "<h2 id=\"setup\">" : "<h2 id=\"frame\">") +
+             (phase == core::TracePhase::Setup ? "Set-up (context, device, pipelines, uploads, anything kept across frames)"
                                                                       : "The frame") + "</h2>\n";
         std::vector<Grouped> g(r.apis.size());
         std::vector<Row> rows;
@@ -312,7 +313,7 @@ td.node{background:#f6f6f6;font-weight:600;width:12em;word-break:break-word}
         o += "</table>\n";
     }
 
-    o += "<h2>Calls per kind (received by the driver)</h2>\n<div class=\"counts\">\n";
+    o += "<h2 id=\"counts\">Calls per kind (received by the driver)</h2>\n<div class=\"counts\">\n";
     for (const TracedApi& a : r.apis) {
         o += "<table><tr><th colspan=\"4\">" + htmlEscape(a.title) + "</th></tr><tr><th>call</th><th>set-up</th><th>frame</th><th>total</th></tr>\n";
         auto rowsOf = [&](const std::map<std::string, CallCount>& m) {
