@@ -2,6 +2,7 @@
 #include "backend_vk/vk_resources.h"
 
 #include <algorithm>
+#include <iterator>
 #include <string>
 
 #include "backend_vk/vk_util.h"
@@ -31,6 +32,8 @@ Status VkResources::create(Vk& vk, const VkContext& ctx) {
 
 void VkResources::destroy() {
     if (!vk_ || !ctx_->device) return;
+    for (Block& blk : blocks_) vk_->FreeMemory(ctx_->device, blk.memory, nullptr);
+    blocks_.clear();
     if (fence_) vk_->DestroyFence(ctx_->device, fence_, nullptr);
     if (pool_) vk_->DestroyCommandPool(ctx_->device, pool_, nullptr);
     fence_ = VK_NULL_HANDLE;
@@ -48,21 +51,81 @@ Status VkResources::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Bu
     VK_TRY(vk.CreateBuffer(device, &bi, nullptr, &b.buffer));
     VkMemoryRequirements req;
     vk.GetBufferMemoryRequirements(device, b.buffer, &req);
+    const uint32_t type = ctx_->memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (type == UINT32_MAX) return Status::error(std::string("backend_vk: no host-visible coherent memory for ") + what);
+    b.size = bi.size;
+    if (req.size <= kBlockSize / 2) {
+        LOCKSTEP_TRY(carve(type, req.size, std::max<VkDeviceSize>(req.alignment, 16), b, what));
+        const Block& blk = blocks_[std::size_t(b.block)];
+        b.memory = blk.memory;
+        b.mapped = static_cast<char*>(blk.mapped) + b.offset;
+        VK_TRY(vk.BindBufferMemory(device, b.buffer, b.memory, b.offset));
+        return {};
+    }
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     ai.allocationSize = req.size;
-    ai.memoryTypeIndex = ctx_->memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    if (ai.memoryTypeIndex == UINT32_MAX) return Status::error(std::string("backend_vk: no host-visible coherent memory for ") + what);
+    ai.memoryTypeIndex = type;
     VK_TRY(vk.AllocateMemory(device, &ai, nullptr, &b.memory));
     VK_TRY(vk.BindBufferMemory(device, b.buffer, b.memory, 0));
     VK_TRY(vk.MapMemory(device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
-    b.size = bi.size;
     return {};
+}
+
+Status VkResources::carve(uint32_t type, VkDeviceSize size, VkDeviceSize align, Buffer& b, const char* what) {
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t i = 0; i < blocks_.size(); ++i) {
+            Block& blk = blocks_[i];
+            if (blk.type != type) continue;
+            for (auto it = blk.free.begin(); it != blk.free.end(); ++it) {
+                const VkDeviceSize start = it->first, end = it->first + it->second;
+                const VkDeviceSize at = (start + align - 1) / align * align;
+                if (at + size > end) continue;
+                blk.free.erase(it);
+                if (at > start) blk.free.emplace(start, at - start);
+                if (at + size < end) blk.free.emplace(at + size, end - (at + size));
+                b.block = int(i);
+                b.offset = at;
+                b.reserved = size;
+                return {};
+            }
+        }
+        if (pass == 1) break;
+        // No room: a new block, mapped once for its lifetime.
+        Block blk;
+        blk.type = type;
+        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        ai.allocationSize = kBlockSize;
+        ai.memoryTypeIndex = type;
+        VK_TRY(vk_->AllocateMemory(ctx_->device, &ai, nullptr, &blk.memory));
+        VK_TRY(vk_->MapMemory(ctx_->device, blk.memory, 0, VK_WHOLE_SIZE, 0, &blk.mapped));
+        blk.free.emplace(0, kBlockSize);
+        blocks_.push_back(std::move(blk));
+    }
+    return Status::error(std::string("backend_vk: no room for ") + what + " in a new memory block");
+}
+
+void VkResources::release(const Buffer& b) {
+    Block& blk = blocks_[std::size_t(b.block)];
+    auto it = blk.free.emplace(b.offset, b.reserved).first;
+    auto next = std::next(it);  // coalesce with the free ranges on either side
+    if (next != blk.free.end() && it->first + it->second == next->first) {
+        it->second += next->second;
+        blk.free.erase(next);
+    }
+    if (it != blk.free.begin()) {
+        auto prev = std::prev(it);
+        if (prev->first + prev->second == it->first) {
+            prev->second += it->second;
+            blk.free.erase(it);
+        }
+    }
 }
 
 void VkResources::destroyBuffer(Buffer& b) {
     if (!vk_ || !ctx_->device) return;
     if (b.buffer) vk_->DestroyBuffer(ctx_->device, b.buffer, nullptr);
-    if (b.memory) vk_->FreeMemory(ctx_->device, b.memory, nullptr);
+    if (b.block >= 0) release(b);
+    else if (b.memory) vk_->FreeMemory(ctx_->device, b.memory, nullptr);
     b = Buffer{};
 }
 

@@ -3,10 +3,13 @@
 //
 // Every buffer is host-visible and coherent, mapped for its lifetime (lavapipe's memory is host
 // memory: a staging copy would only add a memcpy); images are device-local when the device says
-// so and are filled through a staging buffer. Not sub-allocated yet: one VkDeviceMemory per
-// resource (a model's frame holds tens to a few hundred); this class is where that would change.
+// so and are filled through a staging buffer. Buffers are sub-allocated: blocks of kBlockSize
+// bytes of host-visible coherent memory, each mapped once, carved first-fit at the buffer's
+// alignment and given back (coalesced) when the buffer is destroyed; a buffer larger than half a
+// block gets memory of its own. Images (the target, textures) keep one allocation each.
 #pragma once
 #include <cstring>
+#include <map>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -19,9 +22,11 @@ namespace lockstep::backend_vk {
 
 struct Buffer {
     VkBuffer buffer = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;  // its own, or the block's (block >= 0)
     VkDeviceSize size = 0;
     void* mapped = nullptr;
+    int block = -1;                          // index of the block it lives in, -1: memory of its own
+    VkDeviceSize offset = 0, reserved = 0;   // its range in the block
 };
 
 struct ImageGpu {  // a 2D image with one level and its view
@@ -65,7 +70,22 @@ public:
         return wait();
     }
 
+    static constexpr VkDeviceSize kBlockSize = VkDeviceSize(16) << 20;
+    std::size_t blockCount() const { return blocks_.size(); }
+
 private:
+    struct Block {
+        VkDeviceMemory memory = VK_NULL_HANDLE;
+        uint32_t type = 0;
+        void* mapped = nullptr;
+        std::map<VkDeviceSize, VkDeviceSize> free;  // offset -> size of each free range
+    };
+    // Places `size` bytes at `align` in a block of memory type `type` (a new block when none
+    // fits); fills block, offset and reserved.
+    core::Status carve(uint32_t type, VkDeviceSize size, VkDeviceSize align, Buffer& b, const char* what);
+    void release(const Buffer& b);
+
+    std::vector<Block> blocks_;
     Vk* vk_ = nullptr;
     const VkContext* ctx_ = nullptr;
     VkCommandPool pool_ = VK_NULL_HANDLE;
