@@ -32,6 +32,17 @@ check info_bad_kind 2 "--kind 'dx'" -- info --kind dx
 check anim 0 "compare 0 of 4 frames differ" -- anim desk-fan --frames 4 --fps 10 --size 64x48 --backend both --out "$out/anim"
 for i in 0 1 2 3; do [ -s "$out/anim/frame-000$i.png" ] || { echo "FAIL anim: frame-000$i.png missing"; fails=$((fails+1)); }; done
 cmp -s "$out/anim/frame-0000.png" "$out/anim/frame-0003.png" && { echo "FAIL anim: the animation does not move"; fails=$((fails+1)); }
+# With ffmpeg (Debian's ffmpeg) the clip is also encoded: an H.264 MP4 and a GIF with every frame.
+if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null; then
+  for f in anim.mp4 anim.gif; do
+    n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$out/anim/$f" 2>/dev/null)
+    if [ "$n" = 4 ]; then passes=$((passes+1)); else echo "FAIL anim: $f has '${n:-no}' frames, not 4"; fails=$((fails+1)); fi
+  done
+  codec=$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$out/anim/anim.mp4" 2>/dev/null)
+  [ "$codec" = h264 ] || { echo "FAIL anim: anim.mp4 codec '$codec', not h264"; fails=$((fails+1)); }
+else
+  echo "note: ffmpeg is not installed, anim.mp4 and anim.gif not checked (apt-get install ffmpeg)"
+fi
 check anim_bad_fps 2 "--fps" -- anim --fps 0 --out "$out/anim2"
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
