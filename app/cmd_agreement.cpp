@@ -148,10 +148,11 @@ int runAgreement(const AgreementArgs& a) {
     const std::string textbookColumn = "Lockstep-VK, textbook shader, vs " + label(ref);
     if (haveTextbook) columns.push_back(textbookColumn);
     std::vector<std::string> details;
+    // One case into a Lockstep-VK column; returns its largest channel difference, -1 when it crashed.
     auto addVk = [&](const CaseResult& c, const std::string& column) {
         Cell& vk = table[c.section][column];
         vk.cases++;
-        if (c.status == "Crash") { vk.missing++; details.push_back("- `" + c.name + "` " + column + ": " + c.message); return; }
+        if (c.status == "Crash") { vk.missing++; details.push_back("- `" + c.name + "` " + column + ": " + c.message); return -1; }
         const int md = std::max({c.maxChannelDiff[0], c.maxChannelDiff[1], c.maxChannelDiff[2], c.maxChannelDiff[3]});
         if (c.colorPixelsDiffering == 0) vk.exact++;
         else if (md <= 1) vk.oneLsb++;
@@ -159,22 +160,18 @@ int runAgreement(const AgreementArgs& a) {
         vk.maxDiff = std::max(vk.maxDiff, md);
         if (c.depthPixelsDiffering == 0) vk.depthExact++;
         vk.maxDepth = std::max(vk.maxDepth, c.maxDepthDiff);
-        if (column == textbookColumn && c.colorPixelsDiffering)  // depth differences of the textbook shader are many and small: counted, not listed
-            details.push_back("- `" + c.name + "` " + column + ": " + std::to_string(c.colorPixelsDiffering) + " px colour (max " + std::to_string(md) + " LSB)");
+        return md;
     };
     if (haveTextbook)
-        for (const CaseResult& c : textbook.cases) addVk(c, textbookColumn);
+        for (const CaseResult& c : textbook.cases) {
+            const int md = addVk(c, textbookColumn);
+            if (md >= 0 && c.colorPixelsDiffering)  // depth differences of the textbook shader are many and small: counted, not listed
+                details.push_back("- `" + c.name + "` " + textbookColumn + ": " + std::to_string(c.colorPixelsDiffering) + " px colour (max " +
+                                  std::to_string(md) + " LSB)");
+        }
     for (const CaseResult& c : results[ref].cases) {
-        Cell& vk = table[c.section][columns[0]];
-        vk.cases++;
-        if (c.status == "Crash") { vk.missing++; details.push_back("- `" + c.name + "` " + columns[0] + ": " + c.message); continue; }
-        const int md = std::max({c.maxChannelDiff[0], c.maxChannelDiff[1], c.maxChannelDiff[2], c.maxChannelDiff[3]});
-        if (c.colorPixelsDiffering == 0) vk.exact++;
-        else if (md <= 1) vk.oneLsb++;
-        else vk.worse++;
-        vk.maxDiff = std::max(vk.maxDiff, md);
-        if (c.depthPixelsDiffering == 0) vk.depthExact++;
-        vk.maxDepth = std::max(vk.maxDepth, c.maxDepthDiff);
+        const int md = addVk(c, columns[0]);
+        if (md < 0) continue;
         if (c.colorPixelsDiffering || c.depthPixelsDiffering)
             details.push_back("- `" + c.name + "` " + columns[0] + ": " + std::to_string(c.colorPixelsDiffering) + " px colour (max " + std::to_string(md) +
                               " LSB), " + std::to_string(c.depthPixelsDiffering) + " px depth; tolerance " + c.tolerance + " [" + c.toleranceSource + "]");

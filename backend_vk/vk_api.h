@@ -62,14 +62,13 @@ namespace lockstep::backend_vk {
     X(CmdSetScissor) X(CmdSetDepthBias) X(CmdPipelineBarrier) X(CmdCopyBufferToImage)                 \
     X(CmdCopyImageToBuffer) X(CmdClearColorImage) X(CreateSemaphore) X(DestroySemaphore)
 
+#define LOCKSTEP_VK_ALL_FUNCS(X)                                                                        \
+    LOCKSTEP_VK_GLOBAL_FUNCS(X) LOCKSTEP_VK_INSTANCE_FUNCS(X) LOCKSTEP_VK_DEBUG_FUNCS(X)               \
+    LOCKSTEP_VK_WSI_INSTANCE_FUNCS(X) LOCKSTEP_VK_DEVICE_FUNCS(X) LOCKSTEP_VK_WSI_DEVICE_FUNCS(X)
+
 struct VkApi {
 #define LOCKSTEP_X(n) PFN_vk##n n = nullptr;
-    LOCKSTEP_VK_GLOBAL_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_INSTANCE_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_DEBUG_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_WSI_INSTANCE_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_DEVICE_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_WSI_DEVICE_FUNCS(LOCKSTEP_X)
+    LOCKSTEP_VK_ALL_FUNCS(LOCKSTEP_X)
 #undef LOCKSTEP_X
 };
 
@@ -97,12 +96,7 @@ public:
     core::Trace* trace() const { return trace_; }
 
 #define LOCKSTEP_X(n) template <typename... A> auto n(A... args) { return call("vk" #n, fns_.n, args...); }
-    LOCKSTEP_VK_GLOBAL_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_INSTANCE_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_DEBUG_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_WSI_INSTANCE_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_DEVICE_FUNCS(LOCKSTEP_X)
-    LOCKSTEP_VK_WSI_DEVICE_FUNCS(LOCKSTEP_X)
+    LOCKSTEP_VK_ALL_FUNCS(LOCKSTEP_X)
 #undef LOCKSTEP_X
     bool hasDebugUtils() const { return fns_.CreateDebugUtilsMessengerEXT != nullptr; }
     bool hasSurface() const { return fns_.CreateXlibSurfaceKHR != nullptr && fns_.GetPhysicalDeviceSurfaceSupportKHR != nullptr; }

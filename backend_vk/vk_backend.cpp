@@ -419,48 +419,48 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
 // The target, the uniforms, and per draw its plan, mesh buffers, texture and pipelines.
 Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>& recs) {
     core::Trace* trace = vk.trace();
-    {
-        LOCKSTEP_TRY(ensureTarget(frame.width, frame.height));
-        for (ImageGpu& t : tempTextures) res.destroyImage(t);  // the previous frame has been waited for
-        tempTextures.clear();
-        LOCKSTEP_TRY(ensureUniforms(frame.draws.size()));
-        for (std::size_t i = 0; i < frame.draws.size(); ++i) {
-            const core::Draw& d = frame.draws[i];
-            if (trace) trace->beginNode(d.name);
-            const core::ff::DrawPlan plan = core::ff::planDraw(frame, i, ctx.limits, positionForm);
-            MeshGpu* gpu = nullptr;
-            const std::pair<Buffer, PrimitiveList>* list = nullptr;
-            LOCKSTEP_TRY(ensureMesh(*d.mesh, plan.rules, gpu, list));
-            VkDescriptorSet texSet = VK_NULL_HANDLE;
-            LOCKSTEP_TRY(textureSet(&d, texSet));
-            const uint32_t offset = uint32_t(uniformStride * i);
-            std::memcpy(static_cast<char*>(uniforms.mapped) + offset, &plan.uniforms, sizeof(plan.uniforms));
-            const VkViewport wide{plan.viewport[0], plan.viewport[1], plan.viewport[2], plan.viewport[3], plan.viewport[4], plan.viewport[5]};
-            std::vector<Recorded> passes;
-            for (const core::ff::RasterPass& pass : plan.passes) {
-                const EdgeFlagGeometry* edges = nullptr;
-                if (pass.edgeFlags && !list->second.internalEdges.empty())
-                    LOCKSTEP_TRY(ensureEdgeFlagged(*d.mesh, plan.rules, *gpu, list->second, edges));
-                core::ff::RasterPass p = pass;
-                if (!edges) {  // nothing was split: no edge flags to honour
-                    p.edgeFlags = false;
-                    p.variant &= ~unsigned(FF_VARIANT_EDGE_FLAGS);
-                    p.key[core::ff::kSpecEdgePass] = 0;
-                }
-                VkPipeline pipeline = VK_NULL_HANDLE;
-                LOCKSTEP_TRY(pipes.get(pipelineKey(plan, p, d, list->second.topology), pipeline));
-                passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, pass.depthBias ? plan.biasUnits : 0.0f,
-                                  pass.depthBias ? plan.biasFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport, wide});
+    LOCKSTEP_TRY(ensureTarget(frame.width, frame.height));
+    for (ImageGpu& t : tempTextures) res.destroyImage(t);  // the previous frame has been waited for
+    tempTextures.clear();
+    LOCKSTEP_TRY(ensureUniforms(frame.draws.size()));
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        const core::Draw& d = frame.draws[i];
+        if (trace) trace->beginNode(d.name);
+        if (!meshes.count(d.mesh->id))  // checked once, before it is planned and uploaded the first time
+            if (Status st = core::ff::checkMesh(*d.mesh); !st) return Status::error("backend_vk: " + core::ff::drawLabel(i, d) + ": " + st.message());
+        const core::ff::DrawPlan plan = core::ff::planDraw(frame, i, ctx.limits, positionForm);
+        MeshGpu* gpu = nullptr;
+        const std::pair<Buffer, PrimitiveList>* list = nullptr;
+        LOCKSTEP_TRY(ensureMesh(*d.mesh, plan.rules, gpu, list));
+        VkDescriptorSet texSet = VK_NULL_HANDLE;
+        LOCKSTEP_TRY(textureSet(&d, texSet));
+        const uint32_t offset = uint32_t(uniformStride * i);
+        std::memcpy(static_cast<char*>(uniforms.mapped) + offset, &plan.uniforms, sizeof(plan.uniforms));
+        const VkViewport wide{plan.viewport[0], plan.viewport[1], plan.viewport[2], plan.viewport[3], plan.viewport[4], plan.viewport[5]};
+        std::vector<Recorded> passes;
+        for (const core::ff::RasterPass& pass : plan.passes) {
+            const EdgeFlagGeometry* edges = nullptr;
+            if (pass.edgeFlags && !list->second.internalEdges.empty())
+                LOCKSTEP_TRY(ensureEdgeFlagged(*d.mesh, plan.rules, *gpu, list->second, edges));
+            core::ff::RasterPass p = pass;
+            if (!edges) {  // nothing was split: no edge flags to honour
+                p.edgeFlags = false;
+                p.variant &= ~unsigned(FF_VARIANT_EDGE_FLAGS);
+                p.key[core::ff::kSpecEdgePass] = 0;
             }
-            if (plan.perPrimitive && passes.size() > 1) {
-                for (uint32_t t = 0; t + 3 <= uint32_t(list->second.indices.size()); t += 3)
-                    for (Recorded r : passes) { r.first = t; r.count = 3; recs.push_back(r); }
-            } else {
-                recs.insert(recs.end(), passes.begin(), passes.end());
-            }
+            VkPipeline pipeline = VK_NULL_HANDLE;
+            LOCKSTEP_TRY(pipes.get(pipelineKey(plan, p, d, list->second.topology), pipeline));
+            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, pass.depthBias ? d.state.polygonOffsetUnits : 0.0f,
+                              pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport, wide});
         }
-        if (trace) trace->endNode();
+        if (plan.perPrimitive && passes.size() > 1) {
+            for (uint32_t t = 0; t + 3 <= uint32_t(list->second.indices.size()); t += 3)
+                for (Recorded r : passes) { r.first = t; r.count = 3; recs.push_back(r); }
+        } else {
+            recs.insert(recs.end(), passes.begin(), passes.end());
+        }
     }
+    if (trace) trace->endNode();
     return {};
 }
 

@@ -57,7 +57,6 @@ Status checkFrame(const Frame& frame, const DeviceLimits& lim) {
         if (!(s.lineWidth >= lim.minLineWidth && s.lineWidth <= lim.maxLineWidth))
             return Status::error(label + ": line width " + std::to_string(s.lineWidth) + " outside " + std::to_string(lim.minLineWidth) + ".." +
                                  std::to_string(lim.maxLineWidth) + " (lineWidthRange)");
-        if (Status st = checkMesh(*d.mesh); !st) return Status::error(label + ": " + st.message());
         if (d.texture)
             if (Status st = checkTexture(*d.texture); !st) return Status::error(label + ": " + st.message());
     }
@@ -229,7 +228,6 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // Quads, quad strips and polygons are split into triangles whose diagonals carry GL's edge flags.
     const bool splitPolygons = mode == Prim::Quads || mode == Prim::QuadStrip || mode == Prim::Polygon;
     const bool anyOffset = st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint;
-    bool biased = false;
     for (RasterPass& pass : p.passes) {
         const bool pointRaster = points || (polygons && pass.mode == PolygonMode::Point);
         const bool lineRaster = lines || (polygons && pass.mode == PolygonMode::Line);
@@ -240,7 +238,6 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         pass.depthBias = polygons && ((pass.mode == PolygonMode::Fill && (unfilled ? st.polygonOffsetFill : anyOffset)) ||
                                       (pass.mode == PolygonMode::Line && st.polygonOffsetLine) ||
                                       (pass.mode == PolygonMode::Point && st.polygonOffsetPoint));
-        biased |= pass.depthBias;
         // GL's edge flags: the diagonals of split quads and polygons are not drawn in GL_LINE and
         // GL_POINT modes (see ff.frag).
         pass.edgeFlags = polygons && pass.mode != PolygonMode::Fill && splitPolygons;
@@ -249,9 +246,6 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         pass.key = keyFor(p.uniforms, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? ffLegacyPointSize(st.pointSize) : 0, polygons);
         if (pass.edgeFlags) pass.key[kSpecEdgePass] = pass.mode == PolygonMode::Line ? 1 : 2;
     }
-    (void)biased;
-    p.biasUnits = st.polygonOffsetUnits;
-    p.biasFactor = st.polygonOffsetFactor;
     return p;
 }
 

@@ -65,7 +65,7 @@ struct RasterPass {
     PolygonMode mode = PolygonMode::Fill;   // Fill for point and line primitives
     CullMode cull = CullMode::None;
     const char* name = "";                  // "", " (front faces)", " (back faces)"
-    bool depthBias = false;                 // polygon offset applies (llvmpipe's rule, see plan.cpp)
+    bool depthBias = false;                 // polygon offset (the draw's glPolygonOffset) applies: llvmpipe's rule, see plan.cpp
     bool edgeFlags = false;                 // GL_LINE / GL_POINT over split polygons: GL's edge flags
     float lineWidth = 1.0f;                 // the rasterised line width (1 unless lines are drawn)
     unsigned variant = 0;                   // FF_VARIANT_* bits: which shader modules
@@ -80,12 +80,12 @@ struct DrawPlan {
     bool clipViewport = false;              // FF_CLIP_VIEWPORT module: clip distances at GL's volume
     bool wideViewport = false;              // rasterise under `viewport` instead of the frame's
     float viewport[6] = {0, 0, 0, 0, 0, 1}; // x, y, width, height, min depth, max depth
-    float biasUnits = 0.0f, biasFactor = 0.0f;  // glPolygonOffset(factor, units) when a pass biases
     std::vector<RasterPass> passes;
 };
 
-// Checks every draw against the limits (point size, line width) and the mesh and texture checks,
-// before anything is drawn. Messages: "draw 3 'blade': point size 70 outside 1..64 (pointSizeRange)".
+// Checks every draw against the limits (point size, line width) and its texture, before anything
+// is drawn. Meshes are checked with checkMesh when a backend first uploads them (an index scan is
+// too much to repeat every frame). Messages: "draw 3 'blade': point size 70 outside 1..64 (pointSizeRange)".
 Status checkFrame(const Frame& frame, const DeviceLimits& limits);
 
 // The plan of draw `index` of `frame`. `positionForm`: ff.vert's experimental position form (0).
