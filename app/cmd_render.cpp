@@ -187,9 +187,13 @@ int run(const RenderArgs& a) {
         if (!s) return fail(kFailure, "Vulkan backend: " + s.message());
         const auto dev = b->device();
         std::printf("vk     %s | %s | %s\n", dev.driver.c_str(), dev.renderer.c_str(), dev.api.c_str());
-        if (a.validation && b->validationMessageCount() > 0) {
+        if (a.validation) {  // errors fail the run; best-practices advice is reported apart
+            for (const auto& m : b->validationAdvice()) std::fprintf(stderr, "best practices: %s\n", m.c_str());
+            if (!b->validationAdvice().empty())
+                std::fprintf(stderr, "lockstep render: %zu best-practices warnings (not failures)\n", b->validationAdvice().size());
             for (const auto& m : b->validationMessages()) std::fprintf(stderr, "validation: %s\n", m.c_str());
-            return fail(kFailure, std::to_string(b->validationMessageCount()) + " validation messages");
+            if (b->validationMessageCount() > 0)
+                return fail(kFailure, std::to_string(b->validationMessageCount()) + " validation messages");
         }
         if (!(s = core::writeColorPng(vk, dir + "vk.png")) || !(s = core::writeDepthPng(vk, dir + "vk-depth.png")))
             return fail(kOutput, s.message());

@@ -243,8 +243,9 @@ int run(const ViewArgs& a, const CliInfo& cli) {
         glfwPollEvents();
         std::vector<std::string> shots;
         bool quit = false;
-        int resizeW = 0, resizeH = 0;
-        if (core::Status s = viewer::applyFrame(script, k, st, shots, quit, &resizeW, &resizeH); !s) return fail(kBadInput, s.message());
+        viewer::WindowRequest req;
+        if (core::Status s = viewer::applyFrame(script, k, st, shots, quit, &req); !s) return fail(kBadInput, s.message());
+        const int resizeW = req.resizeW, resizeH = req.resizeH;
         if (resizeW > 0) {  // a scripted resize: wait (up to 2 s) until the framebuffer has the new size
             const int want = (split ? 3 * resizeW + 2 * kGap : resizeW) + panelW;
             glfwSetWindowSize(win, want, resizeH);
@@ -255,6 +256,14 @@ int run(const ViewArgs& a, const CliInfo& cli) {
                 glfwWaitEventsTimeout(0.05);
             }
         }
+        if (req.minimise || req.restore) {  // asks the window manager, then waits (up to 2 s) until it has
+            if (req.minimise) glfwIconifyWindow(win);
+            else glfwRestoreWindow(win);
+            int i = 0;
+            for (; i < 40 && (glfwGetWindowAttrib(win, GLFW_ICONIFIED) != 0) != req.minimise; i++) glfwWaitEventsTimeout(0.05);
+            if (i == 40)
+                std::printf("frame %d: the window manager did not %s the window (is one running?)\n", k, req.minimise ? "minimise" : "restore");
+        }
         if (scripted && k == frames - 1 && !a.screenshot.empty()) shots.push_back(a.screenshot);
         if (input.screenshot) shots.push_back("lockstep-view-" + std::to_string(++shotCount) + ".png"), input.screenshot = false;
 
@@ -263,10 +272,20 @@ int run(const ViewArgs& a, const CliInfo& cli) {
         const int picsW = fbW - panelW;
         const int fw = split ? (picsW - 2 * kGap) / 3 : picsW;
         input.panelX = withTutor ? picsW : 1 << 30;
-        if (fw <= 0 || fbH <= 0) {  // minimised: wait for the window to come back
-            if (!scripted) glfwWaitEventsTimeout(0.2);
-            k--;
-            if (scripted) break;
+        // Minimised: X11 keeps the size of an iconified window, other systems report 0x0. Nothing
+        // is drawn or presented (no swapchain image is acquired); an interactive viewer sleeps
+        // until an event and its animation stands still; a scripted one keeps its fixed clock.
+        if (glfwGetWindowAttrib(win, GLFW_ICONIFIED) || fw <= 0 || fbH <= 0) {
+            if (!shots.empty()) return fail(kFailure, "frame " + std::to_string(k) + ": a screenshot of a minimised window (restore it first)");
+            if (scripted) {
+                std::printf("frame %d: minimised, nothing drawn\n", k);
+                st.advance(ViewState::kStep);
+                if (quit) break;
+            } else {
+                glfwWaitEventsTimeout(0.2);
+                last = std::chrono::steady_clock::now();
+                k--;
+            }
             continue;
         }
         const core::Frame frame = st.frame(fw, fbH);

@@ -35,7 +35,7 @@ namespace lockstep::backend_gl {
 // Entry points loaded by name "gl" + N. FBO entry points are loaded separately, with the suffix
 // chosen by GlFunctions::loadFbo ("" for GL 3.0 / ARB_framebuffer_object, "EXT" otherwise).
 #define LOCKSTEP_GL_CORE_FUNCS(X)                                                                \
-    X(GetString) X(GetError) X(GetIntegerv) X(GetFloatv) X(Enable) X(Disable) X(Viewport)          \
+    X(GetString) X(GetError) X(GetIntegerv) X(GetFloatv) X(GetDoublev) X(Enable) X(Disable) X(Viewport)          \
     X(DepthRange) X(ClearColor) X(ClearDepth) X(Clear) X(MatrixMode) X(LoadIdentity) X(Frustum)    \
     X(Ortho) X(LoadMatrixd) X(MultMatrixd) X(Translated) X(Rotated) X(Scaled) X(PushMatrix)        \
     X(PopMatrix) X(LightModelfv) X(LightModeli) X(Lightfv) X(Lightf) X(DepthFunc) X(DepthMask)     \
@@ -132,6 +132,12 @@ public:
         fn.GetFloatv(n, p);
         const bool matrix = n == GL_MODELVIEW_MATRIX || n == GL_PROJECTION_MATRIX || n == GL_TEXTURE_MATRIX;
         if (c) c->result = matrix ? traceArg(Fv{p, 16}) : traceArg(p[0]);
+    }
+    void GetDoublev(GLenum n, GLdouble* p) {
+        core::TraceCall* c = rec("glGetDoublev", En{n}, Txt{"params"});
+        fn.GetDoublev(n, p);
+        const bool matrix = n == GL_MODELVIEW_MATRIX || n == GL_PROJECTION_MATRIX || n == GL_TEXTURE_MATRIX;
+        if (c) c->result = matrix ? traceArg(Dv{p, 16}) : traceArg(p[0]);
     }
     void Enable(GLenum c) { cap(rec("glEnable", En{c}), c, true); fn.Enable(c); }
     void Disable(GLenum c) { cap(rec("glDisable", En{c}), c, false); fn.Disable(c); }

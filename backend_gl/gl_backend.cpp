@@ -666,6 +666,16 @@ Status GlBackend::evaluateOps(const core::Ops& ops, bool projection, core::Mat4&
     return {};
 }
 
+Status GlBackend::evaluateOpsDouble(const core::Ops& ops, bool projection, double out[16]) {
+    Impl& m = *impl_;
+    LOCKSTEP_TRY(m.ctx->makeCurrent());
+    m.gl.MatrixMode(projection ? GL_PROJECTION : GL_MODELVIEW);
+    m.gl.LoadIdentity();
+    m.issue(ops);
+    m.gl.GetDoublev(projection ? GL_PROJECTION_MATRIX : GL_MODELVIEW_MATRIX, out);
+    return m.check(std::string("evaluateOpsDouble (") + (projection ? "GL_PROJECTION" : "GL_MODELVIEW") + ")");
+}
+
 Status createGlBackend(GlDriver driver, std::unique_ptr<GlBackend>& out, core::Trace* trace) {
     auto impl = std::make_unique<GlBackend::Impl>();
     impl->driver = driver;

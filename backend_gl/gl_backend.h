@@ -104,6 +104,8 @@ public:
     // Matrix parity: glMatrixMode(GL_PROJECTION or GL_MODELVIEW); glLoadIdentity; `ops` literally;
     // glGetFloatv(GL_PROJECTION_MATRIX or GL_MODELVIEW_MATRIX) into `out` (column-major, as glm).
     core::Status evaluateOps(const core::Ops& ops, bool projection, core::Mat4& out);
+    // The same, read back as the manual does, with glGetDoublev (column-major).
+    core::Status evaluateOpsDouble(const core::Ops& ops, bool projection, double out[16]);
 
     GlDriver driver() const;
 

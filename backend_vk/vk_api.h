@@ -48,7 +48,7 @@ namespace lockstep::backend_vk {
 #define LOCKSTEP_VK_DEVICE_FUNCS(X)                                                                     \
     X(DestroyDevice) X(GetDeviceQueue) X(DeviceWaitIdle) X(QueueSubmit) X(CreateFence) X(DestroyFence) \
     X(ResetFences) X(WaitForFences) X(CreateCommandPool) X(DestroyCommandPool)                         \
-    X(AllocateCommandBuffers) X(ResetCommandBuffer) X(BeginCommandBuffer) X(EndCommandBuffer)          \
+    X(AllocateCommandBuffers) X(ResetCommandPool) X(BeginCommandBuffer) X(EndCommandBuffer)          \
     X(CreateBuffer) X(DestroyBuffer) X(GetBufferMemoryRequirements) X(BindBufferMemory)                \
     X(CreateImage) X(DestroyImage) X(GetImageMemoryRequirements) X(BindImageMemory)                    \
     X(CreateImageView) X(DestroyImageView) X(AllocateMemory) X(FreeMemory) X(MapMemory)                \

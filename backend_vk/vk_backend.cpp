@@ -468,10 +468,7 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
 Status VkBackend::Impl::record(const core::Frame& frame, const std::vector<Recorded>& recs) {
     core::Trace* trace = vk.trace();
     const VkCommandBuffer cmd = res.frameCmd;
-    VK_TRY(vk.ResetCommandBuffer(cmd, 0));
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_TRY(vk.BeginCommandBuffer(cmd, &bi));
+    LOCKSTEP_TRY(res.begin(cmd));
     VkClearValue clears[2];
     clears[0].color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
     clears[1].depthStencil = {d24ClearDepth(frame.clearDepth), 0};
@@ -528,10 +525,7 @@ Status VkBackend::Impl::record(const core::Frame& frame, const std::vector<Recor
 Status VkBackend::Impl::readback(core::Image& out) {
     if (!haveFrame) return Status::error("backend_vk: readback() before a successful draw()");
     // Copy colour and depth into host-visible buffers (second command buffer), then convert.
-    VK_TRY(vk.ResetCommandBuffer(res.readCmd, 0));
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_TRY(vk.BeginCommandBuffer(res.readCmd, &bi));
+    LOCKSTEP_TRY(res.begin(res.readCmd));
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {uint32_t(width), uint32_t(height), 1};
@@ -604,6 +598,8 @@ bool VkBackend::lastTiming(core::FrameTiming& out) const {
 
 std::size_t VkBackend::validationMessageCount() const { return impl_->ctx.messages.size(); }
 const std::vector<std::string>& VkBackend::validationMessages() const { return impl_->ctx.messages; }
+const std::vector<std::string>& VkBackend::validationAdvice() const { return impl_->ctx.advice; }
+std::size_t VkBackend::expectedValidationNotes() const { return impl_->ctx.expectedNotes; }
 
 Status createVkBackend(const VkOptions& options, std::unique_ptr<VkBackend>& out) {
     std::unique_ptr<VkBackend> b(new VkBackend());

@@ -55,6 +55,11 @@ public:
     // Validation-layer messages (severity >= warning, or any validation-type message) since creation.
     std::size_t validationMessageCount() const;
     const std::vector<std::string>& validationMessages() const;
+    // Best-practices and performance warnings (with the layer's best-practices checks on:
+    // VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT). Reported, not failures;
+    // the layer's notes on the special-use extensions Lockstep needs are counted apart.
+    const std::vector<std::string>& validationAdvice() const;
+    std::size_t expectedValidationNotes() const;
 
     struct Impl;  // defined in vk_backend.cpp
 

@@ -22,6 +22,20 @@ bool hasExtension(const std::vector<VkExtensionProperties>& list, const char* na
     return false;
 }
 
+// Best-practices messages that describe what Lockstep is, not a mistake in it. Each is the
+// layer's note that an extension is meant for a special use; Lockstep is that use:
+const char* const kExpectedAdvice[] = {
+    // VK_EXT_provoking_vertex and VK_EXT_depth_clip_control "are intended to support OpenGL
+    // emulation": Lockstep emulates GL 1.x (flat shading's last vertex, GL's [-1,1] depth range).
+    "UNASSIGNED-BestPractices-vkCreateDevice-specialuse-extension-glemulation",
+    // VK_EXT_line_rasterization "is intended for CAD/CAM": GL's lines are Bresenham lines, which
+    // core Vulkan does not draw.
+    "UNASSIGNED-BestPractices-vkCreateDevice-specialuse-extension-cadsupport",
+    // VK_EXT_debug_utils "is intended for debugging": it is enabled only with --validation, to
+    // receive these very messages.
+    "UNASSIGNED-BestPractices-vkCreateInstance-specialuse-extension-debugging",
+};
+
 VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT type,
                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
     auto* self = static_cast<VkContext*>(user);
@@ -29,9 +43,21 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBits
     // Info-level validation messages count only when they are real checks (a VUID), not the
     // layer's own status lines ("Khronos Validation Layer Active", shader cache notes).
     const char* id = data && data->pMessageIdName ? data->pMessageIdName : "";
+    const std::string text = data && data->pMessage ? data->pMessage : "(no message)";
     const bool validation = (type & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT) != 0 &&
                             severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT && std::strncmp(id, "VUID-", 5) == 0;
-    if (serious || validation) self->messages.push_back(data && data->pMessage ? data->pMessage : "(no message)");
+    // Best practices (VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT) and performance warnings
+    // are advice: reported apart, never a failure; errors always are.
+    const bool bestPractice = severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT &&
+                              ((type & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) != 0 || std::strstr(id, "BestPractices") != nullptr);
+    if (bestPractice) {
+        bool expected = false;
+        for (const char* e : kExpectedAdvice) expected |= std::strcmp(id, e) == 0;
+        if (expected) ++self->expectedNotes;
+        else self->advice.push_back(text);
+    } else if (serious || validation) {
+        self->messages.push_back(text);
+    }
     return VK_FALSE;
 }
 

@@ -33,7 +33,9 @@ struct VkContext {
     uint32_t queueFamily = 0;
     VkQueue queue = VK_NULL_HANDLE;
     core::ff::DeviceLimits limits;           // point sizes, line widths, viewport bounds
-    std::vector<std::string> messages;       // validation messages since creation
+    std::vector<std::string> messages;       // validation errors and warnings since creation (failures)
+    std::vector<std::string> advice;         // best-practices / performance warnings (reported, not failures)
+    std::size_t expectedNotes = 0;           // best-practices notes that are Lockstep's design (kExpectedAdvice)
 
     // `deviceHint`: substring of the device name; "" prefers llvmpipe (lavapipe).
     core::Status create(Vk& vk, bool validation, const std::string& deviceHint);

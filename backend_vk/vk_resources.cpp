@@ -14,19 +14,30 @@ using core::Status;
 Status VkResources::create(Vk& vk, const VkContext& ctx) {
     vk_ = &vk;
     ctx_ = &ctx;
-    VkCommandPoolCreateInfo cpi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    cpi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    cpi.queueFamilyIndex = ctx.queueFamily;
-    VK_TRY(vk.CreateCommandPool(ctx.device, &cpi, nullptr, &pool_));
-    VkCommandBufferAllocateInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    cbi.commandPool = pool_;
-    cbi.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    cbi.commandBufferCount = 1;
-    VK_TRY(vk.AllocateCommandBuffers(ctx.device, &cbi, &frameCmd));
-    VK_TRY(vk.AllocateCommandBuffers(ctx.device, &cbi, &readCmd));
-    VK_TRY(vk.AllocateCommandBuffers(ctx.device, &cbi, &uploadCmd));
+    VkCommandBuffer* cmds[3] = {&frameCmd, &readCmd, &uploadCmd};
+    for (int i = 0; i < 3; ++i) {
+        VkCommandPoolCreateInfo cpi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        cpi.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;  // recorded for one submission each time
+        cpi.queueFamilyIndex = ctx.queueFamily;
+        VK_TRY(vk.CreateCommandPool(ctx.device, &cpi, nullptr, &pools_[i]));
+        VkCommandBufferAllocateInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        cbi.commandPool = pools_[i];
+        cbi.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        cbi.commandBufferCount = 1;
+        VK_TRY(vk.AllocateCommandBuffers(ctx.device, &cbi, cmds[i]));
+    }
     VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VK_TRY(vk.CreateFence(ctx.device, &fci, nullptr, &fence_));
+    return {};
+}
+
+Status VkResources::begin(VkCommandBuffer c) {
+    const VkCommandBuffer cmds[3] = {frameCmd, readCmd, uploadCmd};
+    const VkCommandPool pool = pools_[std::find(cmds, cmds + 3, c) - cmds];
+    VK_TRY(vk_->ResetCommandPool(ctx_->device, pool, 0));
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_TRY(vk_->BeginCommandBuffer(c, &bi));
     return {};
 }
 
@@ -35,9 +46,11 @@ void VkResources::destroy() {
     for (Block& blk : blocks_) vk_->FreeMemory(ctx_->device, blk.memory, nullptr);
     blocks_.clear();
     if (fence_) vk_->DestroyFence(ctx_->device, fence_, nullptr);
-    if (pool_) vk_->DestroyCommandPool(ctx_->device, pool_, nullptr);
+    for (VkCommandPool& pool : pools_) {
+        if (pool) vk_->DestroyCommandPool(ctx_->device, pool, nullptr);
+        pool = VK_NULL_HANDLE;
+    }
     fence_ = VK_NULL_HANDLE;
-    pool_ = VK_NULL_HANDLE;
 }
 
 Status VkResources::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Buffer& b, const char* what) {
@@ -55,7 +68,11 @@ Status VkResources::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Bu
     if (type == UINT32_MAX) return Status::error(std::string("backend_vk: no host-visible coherent memory for ") + what);
     b.size = bi.size;
     if (req.size <= kBlockSize / 2) {
-        LOCKSTEP_TRY(carve(type, req.size, std::max<VkDeviceSize>(req.alignment, 16), b, what));
+        Range r;
+        LOCKSTEP_TRY(carve(type, false, req.size, std::max<VkDeviceSize>(req.alignment, 16), r, what));
+        b.block = r.block;
+        b.offset = r.offset;
+        b.reserved = r.reserved;
         const Block& blk = blocks_[std::size_t(b.block)];
         b.memory = blk.memory;
         b.mapped = static_cast<char*>(blk.mapped) + b.offset;
@@ -71,11 +88,11 @@ Status VkResources::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Bu
     return {};
 }
 
-Status VkResources::carve(uint32_t type, VkDeviceSize size, VkDeviceSize align, Buffer& b, const char* what) {
+Status VkResources::carve(uint32_t type, bool images, VkDeviceSize size, VkDeviceSize align, Range& r, const char* what) {
     for (int pass = 0; pass < 2; ++pass) {
         for (std::size_t i = 0; i < blocks_.size(); ++i) {
             Block& blk = blocks_[i];
-            if (blk.type != type) continue;
+            if (blk.type != type || blk.images != images) continue;
             for (auto it = blk.free.begin(); it != blk.free.end(); ++it) {
                 const VkDeviceSize start = it->first, end = it->first + it->second;
                 const VkDeviceSize at = (start + align - 1) / align * align;
@@ -83,30 +100,31 @@ Status VkResources::carve(uint32_t type, VkDeviceSize size, VkDeviceSize align, 
                 blk.free.erase(it);
                 if (at > start) blk.free.emplace(start, at - start);
                 if (at + size < end) blk.free.emplace(at + size, end - (at + size));
-                b.block = int(i);
-                b.offset = at;
-                b.reserved = size;
+                r.block = int(i);
+                r.offset = at;
+                r.reserved = size;
                 return {};
             }
         }
         if (pass == 1) break;
-        // No room: a new block, mapped once for its lifetime.
+        // No room: a new block; a block of buffers is mapped once for its lifetime.
         Block blk;
         blk.type = type;
+        blk.images = images;
         VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         ai.allocationSize = kBlockSize;
         ai.memoryTypeIndex = type;
         VK_TRY(vk_->AllocateMemory(ctx_->device, &ai, nullptr, &blk.memory));
-        VK_TRY(vk_->MapMemory(ctx_->device, blk.memory, 0, VK_WHOLE_SIZE, 0, &blk.mapped));
+        if (!images) VK_TRY(vk_->MapMemory(ctx_->device, blk.memory, 0, VK_WHOLE_SIZE, 0, &blk.mapped));
         blk.free.emplace(0, kBlockSize);
         blocks_.push_back(std::move(blk));
     }
     return Status::error(std::string("backend_vk: no room for ") + what + " in a new memory block");
 }
 
-void VkResources::release(const Buffer& b) {
-    Block& blk = blocks_[std::size_t(b.block)];
-    auto it = blk.free.emplace(b.offset, b.reserved).first;
+void VkResources::release(const Range& r) {
+    Block& blk = blocks_[std::size_t(r.block)];
+    auto it = blk.free.emplace(r.offset, r.reserved).first;
     auto next = std::next(it);  // coalesce with the free ranges on either side
     if (next != blk.free.end() && it->first + it->second == next->first) {
         it->second += next->second;
@@ -124,7 +142,7 @@ void VkResources::release(const Buffer& b) {
 void VkResources::destroyBuffer(Buffer& b) {
     if (!vk_ || !ctx_->device) return;
     if (b.buffer) vk_->DestroyBuffer(ctx_->device, b.buffer, nullptr);
-    if (b.block >= 0) release(b);
+    if (b.block >= 0) release(Range{b.block, b.offset, b.reserved});
     else if (b.memory) vk_->FreeMemory(ctx_->device, b.memory, nullptr);
     b = Buffer{};
 }
@@ -145,12 +163,24 @@ Status VkResources::createImage(int w, int h, VkFormat format, VkImageUsageFlags
     VK_TRY(vk.CreateImage(device, &ii, nullptr, &out.image));
     VkMemoryRequirements req;
     vk.GetImageMemoryRequirements(device, out.image, &req);
-    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    ai.allocationSize = req.size;
-    ai.memoryTypeIndex = ctx_->memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (ai.memoryTypeIndex == UINT32_MAX) ai.memoryTypeIndex = ctx_->memoryType(req.memoryTypeBits, 0);
-    VK_TRY(vk.AllocateMemory(device, &ai, nullptr, &out.memory));
-    VK_TRY(vk.BindImageMemory(device, out.image, out.memory, 0));
+    uint32_t type = ctx_->memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (type == UINT32_MAX) type = ctx_->memoryType(req.memoryTypeBits, 0);
+    if (type == UINT32_MAX) return Status::error("backend_vk: no memory type for an image");
+    if (req.size <= kBlockSize / 2) {
+        Range r;
+        LOCKSTEP_TRY(carve(type, true, req.size, std::max<VkDeviceSize>(req.alignment, 16), r, "an image"));
+        out.block = r.block;
+        out.offset = r.offset;
+        out.reserved = r.reserved;
+        out.memory = blocks_[std::size_t(r.block)].memory;
+        VK_TRY(vk.BindImageMemory(device, out.image, out.memory, out.offset));
+    } else {
+        VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        ai.allocationSize = req.size;
+        ai.memoryTypeIndex = type;
+        VK_TRY(vk.AllocateMemory(device, &ai, nullptr, &out.memory));
+        VK_TRY(vk.BindImageMemory(device, out.image, out.memory, 0));
+    }
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = out.image;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -164,7 +194,8 @@ void VkResources::destroyImage(ImageGpu& t) {
     if (!vk_ || !ctx_->device) return;
     if (t.view) vk_->DestroyImageView(ctx_->device, t.view, nullptr);
     if (t.image) vk_->DestroyImage(ctx_->device, t.image, nullptr);
-    if (t.memory) vk_->FreeMemory(ctx_->device, t.memory, nullptr);
+    if (t.block >= 0) release(Range{t.block, t.offset, t.reserved});
+    else if (t.memory) vk_->FreeMemory(ctx_->device, t.memory, nullptr);
     t = ImageGpu{};
 }
 
@@ -175,10 +206,7 @@ Status VkResources::uploadTexture(int w, int h, const std::uint8_t* rgba, ImageG
     Buffer staging;
     LOCKSTEP_TRY(createBuffer(VkDeviceSize(w) * VkDeviceSize(h) * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, staging, "texture staging"));
     std::memcpy(staging.mapped, rgba, std::size_t(w) * std::size_t(h) * 4);  // row 0 = t 0, as glTexImage2D
-    VK_TRY(vk.ResetCommandBuffer(uploadCmd, 0));
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_TRY(vk.BeginCommandBuffer(uploadCmd, &bi));
+    LOCKSTEP_TRY(begin(uploadCmd));
     VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
     b.srcAccessMask = 0;
     b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;

@@ -6,7 +6,11 @@
 // so and are filled through a staging buffer. Buffers are sub-allocated: blocks of kBlockSize
 // bytes of host-visible coherent memory, each mapped once, carved first-fit at the buffer's
 // alignment and given back (coalesced) when the buffer is destroyed; a buffer larger than half a
-// block gets memory of its own. Images (the target, textures) keep one allocation each.
+// block gets memory of its own. Images (the target, textures) are carved the same way from blocks
+// of their own (device-local, not mapped; images and buffers never share a block, so
+// bufferImageGranularity never applies); an image larger than half a block gets its own memory.
+// Each command buffer has a pool of its own, reset whole before recording (the best-practices
+// layer's advice: resetting a pool is cheaper than resetting its command buffers one by one).
 #pragma once
 #include <cstring>
 #include <map>
@@ -31,8 +35,10 @@ struct Buffer {
 
 struct ImageGpu {  // a 2D image with one level and its view
     VkImage image = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;  // its own, or the block's (block >= 0)
     VkImageView view = VK_NULL_HANDLE;
+    int block = -1;                          // as Buffer
+    VkDeviceSize offset = 0, reserved = 0;
 };
 
 class VkResources {
@@ -41,8 +47,10 @@ public:
     VkCommandBuffer readCmd = VK_NULL_HANDLE;    // readback(): image -> buffer copies
     VkCommandBuffer uploadCmd = VK_NULL_HANDLE;  // staging uploads
 
-    // Command pool, the three command buffers and the fence.
+    // The three command buffers (a pool each) and the fence.
     core::Status create(Vk& vk, const VkContext& ctx);
+    // Resets the pool of `c` (one of the three) and begins `c` for one submission.
+    core::Status begin(VkCommandBuffer c);
     void destroy();
 
     // A mapped host-visible coherent buffer of at least `size` bytes (min 16); replaces `b`.
@@ -77,18 +85,23 @@ private:
     struct Block {
         VkDeviceMemory memory = VK_NULL_HANDLE;
         uint32_t type = 0;
+        bool images = false;  // a block of images (not mapped) or of buffers (mapped)
         void* mapped = nullptr;
         std::map<VkDeviceSize, VkDeviceSize> free;  // offset -> size of each free range
     };
-    // Places `size` bytes at `align` in a block of memory type `type` (a new block when none
-    // fits); fills block, offset and reserved.
-    core::Status carve(uint32_t type, VkDeviceSize size, VkDeviceSize align, Buffer& b, const char* what);
-    void release(const Buffer& b);
+    struct Range {
+        int block = -1;
+        VkDeviceSize offset = 0, reserved = 0;
+    };
+    // Places `size` bytes at `align` in a block of memory type `type` holding images or buffers
+    // (a new block when none fits).
+    core::Status carve(uint32_t type, bool images, VkDeviceSize size, VkDeviceSize align, Range& r, const char* what);
+    void release(const Range& r);
 
     std::vector<Block> blocks_;
     Vk* vk_ = nullptr;
     const VkContext* ctx_ = nullptr;
-    VkCommandPool pool_ = VK_NULL_HANDLE;
+    VkCommandPool pools_[3] = {};  // of frameCmd, readCmd, uploadCmd
     VkFence fence_ = VK_NULL_HANDLE;
 };
 

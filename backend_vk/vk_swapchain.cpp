@@ -221,7 +221,7 @@ Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::uniqu
     if (!found) return Status::error("backend_vk: presenter: the surface offers neither B8G8R8A8_UNORM nor R8G8B8A8_UNORM");
     // --- 6. command buffer and synchronisation ---
     VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;  // reset whole before each frame's recording
     pci.queueFamilyIndex = m.family;
     VK_TRY(vk.CreateCommandPool(m.device, &pci, nullptr, &m.pool));
     VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -285,7 +285,7 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
         }
 
     VkImage image = m.images[index];
-    VK_TRY(vk.ResetCommandBuffer(m.cmd, 0));
+    VK_TRY(vk.ResetCommandPool(m.device, m.pool, 0));
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_TRY(vk.BeginCommandBuffer(m.cmd, &bi));

@@ -12,7 +12,7 @@ pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libassimp-dev
   libimgui-dev
-  xvfb xauth python3
+  xvfb xauth twm python3
   python3-yaml
   gfxreconstruct
   gnuplot-nox

@@ -24,6 +24,12 @@ gtest_discover_tests(lockstep_parity_tests TEST_PREFIX "osmesa." DISCOVERY_TIMEO
 gtest_discover_tests(lockstep_parity_tests TEST_PREFIX "egl." DISCOVERY_TIMEOUT 120
   PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=egl;${_env}")
 
+# The Vulkan backend under the validation layer's best-practices checks (all cases, all models).
+add_executable(lockstep_vk_bp_tests test_vk_best_practices.cpp)
+target_link_libraries(lockstep_vk_bp_tests PRIVATE lockstep_core lockstep_vk GTest::gtest_main)
+target_compile_definitions(lockstep_vk_bp_tests PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lockstep_vk_bp_tests TEST_PREFIX "vk." DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_env}")
+
 # Every model at many times and both control extremes at 512x512 (one GL driver: OSMesa).
 add_executable(lockstep_sweep_tests test_model_sweep.cpp ${PROJECT_SOURCE_DIR}/app/diagnose.cpp)
 target_link_libraries(lockstep_sweep_tests PRIVATE lockstep_core lockstep_gl lockstep_vk GTest::gtest_main)
@@ -62,8 +68,13 @@ if(LOCKSTEP_VIEWER)
   target_compile_definitions(lockstep_viewer_window_tests PRIVATE LOCKSTEP_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
     LOCKSTEP_BIN="$<TARGET_FILE:lockstep>")
   add_dependencies(lockstep_viewer_window_tests lockstep)
-  add_test(NAME viewer.window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer_xvfb.sh $<TARGET_FILE:lockstep_viewer_window_tests>)
+  add_test(NAME viewer.window COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer_xvfb.sh $<TARGET_FILE:lockstep_viewer_window_tests>
+           --gtest_filter=-ViewerWindowManaged.*)
   set_tests_properties(viewer.window PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=osmesa;${_env}" TIMEOUT 120)
+  # Minimising needs a window manager (twm, from install-deps): the same Xvfb with twm running.
+  add_test(NAME viewer.window_managed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer_xvfb.sh --wm
+           $<TARGET_FILE:lockstep_viewer_window_tests> --gtest_filter=ViewerWindowManaged.*)
+  set_tests_properties(viewer.window_managed PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=osmesa;${_env}" TIMEOUT 120)
   add_test(NAME viewer.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer_cli.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/viewer-cli)
   set_tests_properties(viewer.cli PROPERTIES ENVIRONMENT "${_env}")
 endif()

@@ -35,8 +35,8 @@ const char* kScript =
     "3 key Ctrl+I\n"              // about the world x axis
     "3 key F5\n";                 // flat shading
 
-std::string outDir() {
-    const std::string d = std::string(LOCKSTEP_TEST_OUTPUT) + "/viewer";
+std::string outDir() {  // apart for the run with a window manager (ctest runs both at once)
+    const std::string d = std::string(LOCKSTEP_TEST_OUTPUT) + (std::getenv("LOCKSTEP_TEST_WM") ? "/viewer-wm" : "/viewer");
     std::filesystem::create_directories(d);
     return d;
 }
@@ -177,9 +177,39 @@ TEST(ViewerWindow, ResizeKeepsThePictureExact) {
     }
 }
 
+// Minimised (iconified by the window manager that test_viewer_xvfb.sh --wm starts): frames 2..4
+// draw and present nothing, the fixed clock keeps running, and after the restore the window shows
+// the offscreen Frame of the last frame exactly (the Vulkan swapchain survives the round trip).
+TEST(ViewerWindowManaged, MinimisedWindowDrawsNothingAndComesBack) {
+    const char* script =
+        "0 time 1.5\n"
+        "2 minimise\n"
+        "5 restore\n"
+        "6 control sweep 75\n"
+        "7 turn own y 8\n";
+    for (const std::string backend : {"gl", "vk", "split"}) {
+        SCOPED_TRACE(backend);
+        Shots r;
+        runViewer(backend, r, script);
+        if (HasFatalFailure()) return;
+        std::ifstream logFile(outDir() + "/" + backend + ".log");
+        const std::string log((std::istreambuf_iterator<char>(logFile)), std::istreambuf_iterator<char>());
+        for (int k = 0; k < 8; k++) {
+            const bool says = log.find("frame " + std::to_string(k) + ": minimised, nothing drawn") != std::string::npos;
+            EXPECT_EQ(says, k >= 2 && k <= 4) << "frame " << k << "\n" << log;
+        }
+        EXPECT_EQ(log.find("did not"), std::string::npos) << log;
+        EXPECT_EQ(rgbDiffering(r.shot, 0, backend == "vk" ? r.vk : r.gl), 0u);
+        EXPECT_EQ(rgbDiffering(r.shot, backend == "split" ? kW + kGap : 0, r.vk), 0u);
+        EXPECT_GT(rgbDiffering(r.shot, 0, r.unmoved), std::size_t(kW * kH / 20));
+    }
+}
+
 // The manual's own sequence, issued to GL: glLoadIdentity; glRotated(-5, 0, 1, 0); glMultMatrixd(C)
-// (own axes) and glLoadMatrixd(C); glRotated(-5, 0, 1, 0) (world axes), read back with
-// glGetFloatv(GL_MODELVIEW_MATRIX): the viewer's [C] after the same turns, in double, rounds to it.
+// (own axes) and glLoadMatrixd(C); glRotated(-5, 0, 1, 0) (world axes), read back as the manual
+// does with glGetDoublev(GL_MODELVIEW_MATRIX): the viewer's [C] after the same turns, in double.
+// Mesa keeps matrices in float, so glGetDoublev gives the float result widened: the two agree to
+// float rounding (2e-6 relative), and glGetDoublev equals glGetFloatv exactly.
 TEST(ViewerCamera, GlComputesTheSameCameraMatrix) {
     Backends& b = backends();
     ASSERT_TRUE(b.glStatus.ok()) << b.glStatus.message();
@@ -191,15 +221,23 @@ TEST(ViewerCamera, GlComputesTheSameCameraMatrix) {
         const core::Ops ops = about == app::viewer::Frame3::Own
                                   ? core::Ops{core::Op::rotate(-5, 0, 1, 0), core::Op::multMatrix(c)}
                                   : core::Ops{core::Op::loadMatrix(c), core::Op::rotate(-5, 0, 1, 0)};
-        core::Mat4 gl;
-        ASSERT_TRUE(b.gl->evaluateOps(ops, false, gl).ok());
+        double gl[16];
+        ASSERT_TRUE(b.gl->evaluateOpsDouble(ops, false, gl).ok());
+        core::Mat4 glf;
+        ASSERT_TRUE(b.gl->evaluateOps(ops, false, glf).ok());
         app::viewer::CameraMatrix mine;
         mine.set(st.camera.matrix());
         mine.turn(about, 5, {0, 1, 0});
+        bool moved = false;
         for (int col = 0; col < 4; col++)
-            for (int row = 0; row < 4; row++)
-                EXPECT_NEAR(gl[col][row], mine.matrix()[col][row], 2e-6 * (1 + std::abs(mine.matrix()[col][row])))
+            for (int row = 0; row < 4; row++) {
+                const double want = mine.matrix()[col][row];
+                EXPECT_NEAR(gl[col * 4 + row], want, 2e-6 * (1 + std::abs(want)))
                     << (about == app::viewer::Frame3::Own ? "own" : "world") << " [" << col << "][" << row << "]";
+                EXPECT_EQ(gl[col * 4 + row], double(glf[col][row]));
+                moved |= std::abs(want - st.camera.matrix()[col][row]) > 1e-3;
+            }
+        EXPECT_TRUE(moved) << "the turn did not change [C]";
     }
 }
 

@@ -31,7 +31,8 @@ struct VerbSpec {
 };
 const VerbSpec kVerbs[] = {{"key", 1}, {"hold", 2}, {"control", 2}, {"time", 1}, {"play", 0}, {"pause", 0},
                            {"speed", 1}, {"turn", 3}, {"move", 3}, {"orbit", 2}, {"projection", 1},
-                           {"screenshot", 1}, {"quit", 0}, {"drag", 5}, {"swap", 1}, {"resize", 2}};
+                           {"screenshot", 1}, {"quit", 0}, {"drag", 5}, {"swap", 1}, {"resize", 2},
+                           {"minimise", 0}, {"restore", 0}};
 
 // Applies a drag line to `st` (also used to check it while parsing).
 Status drag(const std::vector<std::string>& a, ViewState& st) {
@@ -138,7 +139,7 @@ Status loadScript(const std::string& path, const core::Scene& scene, Script& out
     return parseScript(text.str(), path, scene, out);
 }
 
-Status applyFrame(const Script& s, int frame, ViewState& st, std::vector<std::string>& screenshots, bool& quit, int* resizeW, int* resizeH) {
+Status applyFrame(const Script& s, int frame, ViewState& st, std::vector<std::string>& screenshots, bool& quit, WindowRequest* window) {
     for (const ScriptLine& l : s.lines) {
         if (l.frame != frame) continue;
         const auto& a = l.args;
@@ -158,7 +159,9 @@ Status applyFrame(const Script& s, int frame, ViewState& st, std::vector<std::st
         else if (l.verb == "quit") quit = true;
         else if (l.verb == "drag") LOCKSTEP_TRY(drag(a, st));
         else if (l.verb == "swap") st.toggleSwap(a[0]);
-        else if (l.verb == "resize" && resizeW && resizeH) { *resizeW = std::stoi(a[0]); *resizeH = std::stoi(a[1]); }
+        else if (l.verb == "resize" && window) { window->resizeW = std::stoi(a[0]); window->resizeH = std::stoi(a[1]); }
+        else if (l.verb == "minimise" && window) window->minimise = true;
+        else if (l.verb == "restore" && window) window->restore = true;
     }
     return {};
 }

@@ -17,6 +17,7 @@
 //   FRAME drag light I PNAME COMPONENT VALUE          (position|ambient|diffuse|specular|spot_direction)
 //   FRAME swap NODE                         tutor: the node's glTranslated and glRotated trade places
 //   FRAME resize W H                        the window: each picture becomes W x H (16..4096)
+//   FRAME minimise | restore                the window: iconified (nothing is drawn while it is) and back
 //   FRAME screenshot PATH                   write the window's picture after this frame is shown
 //   FRAME quit                              stop after this frame
 // In scripted runs the clock is fixed: every frame advances a playing animation by 1/30 s, so a
@@ -47,10 +48,17 @@ struct Script {
 core::Status parseScript(const std::string& text, const std::string& file, const core::Scene& scene, Script& out);
 core::Status loadScript(const std::string& path, const core::Scene& scene, Script& out);
 
+// What a script asks of the window at one frame (the viewer does it; ViewState has no window).
+struct WindowRequest {
+    int resizeW = 0, resizeH = 0;   // > 0: each picture becomes resizeW x resizeH
+    bool minimise = false, restore = false;
+};
+
 // Applies the script's lines for frame `frame` to `state`. Screenshot paths are appended to
-// `screenshots`; `quit` is set by a quit line; a resize line sets *resizeW / *resizeH when given.
+// `screenshots`; `quit` is set by a quit line; resize, minimise and restore lines fill *window
+// when given.
 core::Status applyFrame(const Script& s, int frame, ViewState& state, std::vector<std::string>& screenshots, bool& quit,
-                        int* resizeW = nullptr, int* resizeH = nullptr);
+                        WindowRequest* window = nullptr);
 
 // What a scripted run has shown at frame `frame`: frames 0..frame applied, with the fixed clock
 // advancing between them (the state the window draws for that frame).
