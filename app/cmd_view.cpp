@@ -22,6 +22,7 @@
 #include "app/viewer/script.h"
 #include "app/viewer/split.h"
 #include "app/viewer/tutor.h"
+#include "app/viewer/tutor_window.h"
 #include "app/viewer/view_state.h"
 #include "backend_gl/gl_backend.h"
 #include "backend_gl/gl_window.h"
@@ -90,21 +91,6 @@ std::string keyName(int key) {
     }
 }
 
-// `pic` at the left of a winW x winH picture, `panel` at its right edge.
-core::Image beside(const core::Image& pic, const core::Image& panel, int winW, int winH) {
-    core::Image out;
-    out.resize(winW, winH);
-    std::fill(out.rgba.begin(), out.rgba.end(), std::uint8_t(0));
-    auto blit = [&](const core::Image& im, int x0) {
-        for (int y = 0; y < std::min(im.height, winH); y++)
-            for (int x = 0; x < im.width && x0 + x < winW; x++)
-                std::memcpy(&out.rgba[(std::size_t(y) * winW + x0 + x) * 4], &im.rgba[(std::size_t(y) * im.width + x) * 4], 4);
-    };
-    blit(pic, 0);
-    blit(panel, winW - panel.width);
-    return out;
-}
-
 bool parseSize(const std::string& s, int& w, int& h) {
     int n = 0;
     if (std::sscanf(s.c_str(), "%dx%d%n", &w, &h, &n) != 2 || n != int(s.size())) return false;
@@ -118,7 +104,6 @@ struct Input {
     bool dragging = false;
     double lastX = 0, lastY = 0;
     bool screenshot = false, quit = false;
-    float wheel = 0;  // over the panel, for the tutor
 };
 
 void onKey(GLFWwindow* win, int key, int, int action, int mods) {
@@ -154,7 +139,6 @@ void onScroll(GLFWwindow* win, double, double dy) {
     double x = 0, y = 0;
     glfwGetCursorPos(win, &x, &y);
     if (x >= in->panelX) {
-        in->wheel += float(dy);
         return;
     }
     in->st->camera.move(viewer::Frame3::Own, {0, 0, -dy * in->st->moveStep()});
@@ -209,6 +193,7 @@ int run(const ViewArgs& a, const CliInfo& cli) {
     std::unique_ptr<viewer::Tutor> tutor;
     if (withTutor) tutor = std::make_unique<viewer::Tutor>();
     input.tutor = tutor.get();
+    std::unique_ptr<viewer::TutorWindow> tutorWin;  // outlives the presenter, which detaches it
     glfwSetWindowUserPointer(win, &input);
     glfwSetKeyCallback(win, onKey);
     glfwSetMouseButtonCallback(win, onButton);
@@ -229,6 +214,12 @@ int run(const ViewArgs& a, const CliInfo& cli) {
             if (core::Status s = backend_gl::createGlBackend(driver, gl); !s) return fail(kFailure, "GL backend: " + s.message());
         if (core::Status s = backend_vk::createVkBackend({}, vk); !s) return fail(kFailure, "Vulkan backend: " + s.message());
         if (core::Status s = backend_vk::VkPresenter::create(xdpy, xwin, presenter); !s) return fail(kFailure, "Vulkan window: " + s.message());
+    }
+    if (tutor) {  // Dear ImGui's GLFW backend, and its OpenGL2 (gl) or Vulkan (vk, split) backend
+        const auto api = a.backend == "gl" ? viewer::TutorWindow::Api::OpenGL2 : viewer::TutorWindow::Api::Vulkan;
+        if (core::Status s = viewer::TutorWindow::create(win, *tutor, api, tutorWin); !s) return fail(kFailure, s.message());
+        if (presenter)
+            if (core::Status s = presenter->setOverlay(tutorWin.get()); !s) return fail(kFailure, "tutor: " + s.message());
     }
     for (core::Backend* b : {static_cast<core::Backend*>(gl.get()), static_cast<core::Backend*>(vk.get())})
         if (b) std::printf("%s: %s | %s | %s\n", std::string(b->name()).c_str(), b->device().driver.c_str(), b->device().renderer.c_str(),
@@ -294,26 +285,21 @@ int run(const ViewArgs& a, const CliInfo& cli) {
         std::string title = "lockstep view " + a.backend + "  " + st.status();
         using Clock = std::chrono::steady_clock;
         auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
-        core::Image panel;
-        auto drawPanel = [&] {
-            if (!tutor) return;
-            double mx = -1, my = -1;
-            glfwGetCursorPos(win, &mx, &my);
-            viewer::TutorInput ti;
-            if (mx >= picsW) ti.mouseX = float(mx - picsW), ti.mouseY = float(my);
-            ti.mouseDown = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !input.dragging;
-            ti.wheel = input.wheel;
-            input.wheel = 0;
+        auto layoutPanel = [&]() -> core::Status {  // ImGui's GLFW + renderer NewFrame, then the panel
+            if (!tutor) return {};
+            LOCKSTEP_TRY(tutorWin->newFrame());
             tutorInfo.backend = a.backend;
-            tutor->draw(st, frame, tutorInfo, ti, 1.0 / 30, panelW, fbH, panel);
+            tutor->layout(st, frame, tutorInfo, picsW, panelW, fbH);
+            return {};
         };
         if (a.backend == "gl") {
             const auto t0 = Clock::now();
             if (core::Status s = gl->draw(frame); !s) return fail(kFailure, "GL: " + s.message());
             tutorInfo.glMs = ms(t0);
             tutorInfo.glRenderer = gl->device().renderer;
-            drawPanel();
-            if (core::Status s = glWin->present(fw, fbH, fbW, fbH, tutor ? &panel : nullptr, picsW, wantShot ? &shot : nullptr); !s)
+            if (core::Status s = layoutPanel(); !s) return fail(kFailure, s.message());
+            const std::function<void()> overlay = tutor ? std::function<void()>([&] { tutorWin->renderGl(); }) : nullptr;
+            if (core::Status s = glWin->present(fw, fbH, fbW, fbH, overlay, wantShot ? &shot : nullptr); !s)
                 return fail(kFailure, s.message());
         } else {
             core::Image pic;
@@ -334,8 +320,7 @@ int run(const ViewArgs& a, const CliInfo& cli) {
             } else {
                 pic = vkImg;
             }
-            drawPanel();
-            if (tutor) pic = beside(pic, panel, fbW, fbH);
+            if (core::Status s = layoutPanel(); !s) return fail(kFailure, s.message());
             bool presented = false;
             if (core::Status s = presenter->present(pic, fbW, fbH, wantShot ? &shot : nullptr, presented); !s)
                 return fail(kFailure, s.message());

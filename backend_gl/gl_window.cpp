@@ -23,8 +23,8 @@ struct GlWindow::Fns {
     decltype(&::glPushAttrib) pushAttrib = nullptr;
     decltype(&::glPopAttrib) popAttrib = nullptr;
     decltype(&::glDisable) disable = nullptr;
-    decltype(&::glDrawPixels) drawPixels = nullptr;
-    PFNGLWINDOWPOS2IPROC windowPos2i = nullptr;
+    decltype(&::glClearColor) clearColor = nullptr;
+    decltype(&::glClear) clear = nullptr;
 };
 
 namespace {
@@ -60,13 +60,13 @@ Status GlWindow::create(const GlWindowTarget& target, std::unique_ptr<GlWindow>&
     LOCKSTEP_TRY(load(w->ctx_, "glPushAttrib", f.pushAttrib));
     LOCKSTEP_TRY(load(w->ctx_, "glPopAttrib", f.popAttrib));
     LOCKSTEP_TRY(load(w->ctx_, "glDisable", f.disable));
-    LOCKSTEP_TRY(load(w->ctx_, "glDrawPixels", f.drawPixels));
-    LOCKSTEP_TRY(load(w->ctx_, "glWindowPos2i", f.windowPos2i));
+    LOCKSTEP_TRY(load(w->ctx_, "glClearColor", f.clearColor));
+    LOCKSTEP_TRY(load(w->ctx_, "glClear", f.clear));
     window = std::move(w);
     return {};
 }
 
-Status GlWindow::present(int w, int h, int winW, int winH, const core::Image* overlay, int overlayX, core::Image* shot) {
+Status GlWindow::present(int w, int h, int winW, int winH, const std::function<void()>& overlay, core::Image* shot) {
     LOCKSTEP_TRY(ctx_->makeCurrent());
     Fns& f = *fn_;
     GLint fbo = 0;
@@ -74,20 +74,15 @@ Status GlWindow::present(int w, int h, int winW, int winH, const core::Image* ov
     if (fbo == 0) return Status::error("backend_gl: window: present() before the backend drew a frame");
     f.bindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(fbo));
     f.bindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    f.blitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    if (overlay && overlay->width > 0 && overlay->height > 0) {
-        const int ow = overlay->width, oh = overlay->height;
-        std::vector<std::uint8_t> flipped(std::size_t(ow) * oh * 4);  // glDrawPixels goes bottom to top
-        const std::size_t row = std::size_t(ow) * 4;
-        for (int y = 0; y < oh; y++) std::memcpy(&flipped[std::size_t(y) * row], &overlay->rgba[std::size_t(oh - 1 - y) * row], row);
-        f.pushAttrib(GL_ALL_ATTRIB_BITS);
-        for (GLenum cap : {GL_DEPTH_TEST, GL_BLEND, GL_ALPHA_TEST, GL_TEXTURE_2D, GL_STENCIL_TEST, GL_SCISSOR_TEST, GL_FOG})
-            f.disable(cap);
-        f.pixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        f.windowPos2i(overlayX, winH - oh);
-        f.drawPixels(ow, oh, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+    if (w < winW || h < winH) {  // the rest of the window black (the back buffer is undefined after a swap)
+        f.pushAttrib(GL_COLOR_BUFFER_BIT | GL_SCISSOR_BIT | GL_ENABLE_BIT);  // backend_gl's clear colour and scissor stay
+        f.disable(GL_SCISSOR_TEST);
+        f.clearColor(0, 0, 0, 1);
+        f.clear(GL_COLOR_BUFFER_BIT);
         f.popAttrib();
     }
+    f.blitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (overlay) overlay();  // into the back buffer (draw framebuffer 0), with this context current
     if (shot) {
         std::vector<std::uint8_t> rgba(std::size_t(winW) * winH * 4);
         f.bindFramebuffer(GL_READ_FRAMEBUFFER, 0);

@@ -11,6 +11,7 @@
 // so the window shows exactly the pixels an offscreen render of the same Frame reads back.
 // One GL driver per process: this is the 'egl' driver, so it cannot share a process with OSMesa.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -27,12 +28,12 @@ public:
     static core::Status create(const GlWindowTarget& target, std::unique_ptr<GlWindow>& window, std::unique_ptr<GlBackend>& backend);
     ~GlWindow();
 
-    // After backend->draw() of a w x h frame: blit it to the back buffer's lower-left corner;
-    // then `overlay` (optional, e.g. the tutor panel; rows top to bottom) at (overlayX, top) with
-    // glWindowPos2i + glDrawPixels inside glPushAttrib/glPopAttrib (depth, blend, alpha test,
-    // texturing, stencil, scissor off); read the whole winW x winH back buffer into `shot` when not
-    // null (colour only, rows top to bottom); swap.
-    core::Status present(int w, int h, int winW, int winH, const core::Image* overlay, int overlayX, core::Image* shot);
+    // After backend->draw() of a w x h frame: the rest of the winW x winH back buffer black, the
+    // frame blitted to its lower-left corner; then `overlay` (optional: the tutor panel, drawn by
+    // ImGui's OpenGL2 backend, which saves and restores the state it changes) draws into the back
+    // buffer with this context current; read the whole back buffer into `shot` when not null
+    // (colour only, rows top to bottom); swap.
+    core::Status present(int w, int h, int winW, int winH, const std::function<void()>& overlay, core::Image* shot);
     // §1 as set up: the EGL lines of GlContext::windowInfo plus GL_VENDOR / RENDERER / VERSION
     // and the number of GL extensions.
     std::string info() const;

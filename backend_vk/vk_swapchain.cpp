@@ -37,9 +37,17 @@ struct VkPresenter::Impl {
     VkDeviceSize bufferSize = 0;
     void* stagingPtr = nullptr;
     void* readbackPtr = nullptr;
+    // The overlay's render pass and a view + framebuffer per swapchain image.
+    PresenterOverlay* overlay = nullptr;
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    std::vector<VkImageView> views;
+    std::vector<VkFramebuffer> framebuffers;
 
     ~Impl() {
         if (device) vk.DeviceWaitIdle(device);
+        if (overlay) overlay->detach();
+        freeFramebuffers();
+        if (renderPass) vk.DestroyRenderPass(device, renderPass, nullptr);
         freeBuffers();
         if (swapchain) vk.DestroySwapchainKHR(device, swapchain, nullptr);
         if (fence) vk.DestroyFence(device, fence, nullptr);
@@ -94,9 +102,83 @@ struct VkPresenter::Impl {
         return {};
     }
 
+    void freeFramebuffers() {
+        for (VkFramebuffer f : framebuffers) vk.DestroyFramebuffer(device, f, nullptr);
+        for (VkImageView v : views) vk.DestroyImageView(device, v, nullptr);
+        framebuffers.clear();
+        views.clear();
+    }
+
+    Status createFramebuffers() {
+        freeFramebuffers();
+        if (!overlay) return {};
+        for (VkImage image : images) {
+            VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+            vi.image = image;
+            vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+            vi.format = format.format;
+            vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+            views.push_back(VK_NULL_HANDLE);
+            VK_TRY(vk.CreateImageView(device, &vi, nullptr, &views.back()));
+            VkFramebufferCreateInfo fi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+            fi.renderPass = renderPass;
+            fi.attachmentCount = 1;
+            fi.pAttachments = &views.back();
+            fi.width = extent.width;
+            fi.height = extent.height;
+            fi.layers = 1;
+            framebuffers.push_back(VK_NULL_HANDLE);
+            VK_TRY(vk.CreateFramebuffer(device, &fi, nullptr, &framebuffers.back()));
+        }
+        return {};
+    }
+
+    // The overlay's pass: the picture copied in stays (LOAD), the image is in TRANSFER_DST layout
+    // before and after, so the frame's other steps do not change; the dependencies order the copy
+    // before the overlay's drawing and the drawing before the readback / present transitions.
+    Status createRenderPass() {
+        VkAttachmentDescription a{};
+        a.format = format.format;
+        a.samples = VK_SAMPLE_COUNT_1_BIT;
+        a.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        a.initialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        a.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+        VkSubpassDescription sub{};
+        sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+        sub.colorAttachmentCount = 1;
+        sub.pColorAttachments = &ref;
+        VkSubpassDependency deps[2]{};
+        deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+        deps[0].dstSubpass = 0;
+        deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+        deps[0].srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+        deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+        deps[1].srcSubpass = 0;
+        deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+        deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+        deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+        deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+        deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+        VkRenderPassCreateInfo rpi{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+        rpi.attachmentCount = 1;
+        rpi.pAttachments = &a;
+        rpi.subpassCount = 1;
+        rpi.pSubpasses = &sub;
+        rpi.dependencyCount = 2;
+        rpi.pDependencies = deps;
+        VK_TRY(vk.CreateRenderPass(device, &rpi, nullptr, &renderPass));
+        return {};
+    }
+
     // --- swapchain (re)creation: size from the surface, else from the framebuffer ---
     Status recreate(int fbW, int fbH) {
         vk.DeviceWaitIdle(device);
+        freeFramebuffers();  // they hold views of the old swapchain's images
         VkSurfaceCapabilitiesKHR caps;
         VK_TRY(vk.GetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface, &caps));
         VkExtent2D e = caps.currentExtent;
@@ -118,7 +200,8 @@ struct VkPresenter::Impl {
         ci.imageColorSpace = format.colorSpace;
         ci.imageExtent = e;
         ci.imageArrayLayers = 1;
-        ci.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | (canReadBack ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
+        ci.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | (canReadBack ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0) |
+                        (overlay ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : 0);
         ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
         ci.preTransform = caps.currentTransform;
         ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
@@ -136,7 +219,7 @@ struct VkPresenter::Impl {
         images.resize(n);
         VK_TRY(vk.GetSwapchainImagesKHR(device, swapchain, &n, images.data()));
         extent = e;
-        return {};
+        return createFramebuffers();
     }
 };
 
@@ -302,11 +385,26 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {w, h, 1};
     if (w && h) vk.CmdCopyBufferToImage(m.cmd, m.staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    // A screenshot is what the window shows: the picture, or with an overlay the whole image.
+    VkBufferImageCopy shotRegion = region;
+    if (m.overlay) {
+        shotRegion.bufferRowLength = m.extent.width;
+        shotRegion.imageExtent = {m.extent.width, m.extent.height, 1};
+    }
+    if (m.overlay && index < m.framebuffers.size()) {  // the overlay, over the copied picture
+        VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+        rbi.renderPass = m.renderPass;
+        rbi.framebuffer = m.framebuffers[index];
+        rbi.renderArea = {{0, 0}, m.extent};
+        vk.CmdBeginRenderPass(m.cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
+        m.overlay->record(m.cmd);
+        vk.CmdEndRenderPass(m.cmd);
+    }
     VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
     if (shot) {
         barrier(vk, m.cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
         layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        vk.CmdCopyImageToBuffer(m.cmd, image, layout, m.readback, 1, &region);
+        vk.CmdCopyImageToBuffer(m.cmd, image, layout, m.readback, 1, &shotRegion);
         VkBufferMemoryBarrier bb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
         bb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
         bb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
@@ -331,9 +429,10 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
     VK_TRY(vk.QueueSubmit(m.queue, 1, &si, m.fence));
     VK_TRY(vk.WaitForFences(m.device, 1, &m.fence, VK_TRUE, UINT64_MAX));
     if (shot) {
-        shot->resize(int(w), int(h));
+        const uint32_t sw = shotRegion.imageExtent.width, sh = shotRegion.imageExtent.height;
+        shot->resize(int(sw), int(sh));
         const auto* src = static_cast<const std::uint8_t*>(m.readbackPtr);
-        for (std::size_t i = 0; i < std::size_t(w) * h; i++) {
+        for (std::size_t i = 0; i < std::size_t(sw) * sh; i++) {
             shot->rgba[i * 4 + 0] = bgra ? src[i * 4 + 2] : src[i * 4 + 0];
             shot->rgba[i * 4 + 1] = src[i * 4 + 1];
             shot->rgba[i * 4 + 2] = bgra ? src[i * 4 + 0] : src[i * 4 + 2];
@@ -353,6 +452,26 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
         return vkError("vkQueuePresentKHR", r, __FILE__, __LINE__);
     }
     presented = true;
+    return {};
+}
+
+Status VkPresenter::setOverlay(PresenterOverlay* overlay) {
+    Impl& m = *impl_;
+    m.vk.DeviceWaitIdle(m.device);
+    if (m.overlay) m.overlay->detach();
+    m.overlay = nullptr;
+    if (!overlay) return m.createFramebuffers();
+    if (!m.renderPass) LOCKSTEP_TRY(m.createRenderPass());
+    PresenterTarget t;
+    t.instance = m.instance;
+    t.physical = m.physical;
+    t.device = m.device;
+    t.queueFamily = m.family;
+    t.queue = m.queue;
+    t.renderPass = m.renderPass;
+    LOCKSTEP_TRY(overlay->attach(t));
+    m.overlay = overlay;
+    if (m.swapchain) LOCKSTEP_TRY(m.recreate(int(m.extent.width), int(m.extent.height)));  // images need COLOR_ATTACHMENT usage
     return {};
 }
 

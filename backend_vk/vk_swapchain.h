@@ -12,14 +12,38 @@
 //   PRESENT_SRC -> submit (fence) -> present.
 // The swapchain is recreated when the window size changes or a call answers
 // VK_ERROR_OUT_OF_DATE_KHR / VK_SUBOPTIMAL_KHR; a minimised window (extent 0x0) presents nothing.
+// An overlay (the viewer's tutor panel, drawn by Dear ImGui's Vulkan backend) is recorded after
+// the copy, in a render pass of the presenter's (load, keep; TRANSFER_DST layout before and after).
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
 
 #include "core/image.h"
 #include "core/status.h"
 
 namespace lockstep::backend_vk {
+
+// What an overlay draws with: the presenter's instance, device, queue and render pass.
+struct PresenterTarget {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;
+    VkQueue queue = VK_NULL_HANDLE;
+    VkRenderPass renderPass = VK_NULL_HANDLE;  // one colour attachment: the swapchain image
+    uint32_t minImageCount = 2, imageCount = 3;
+};
+
+class PresenterOverlay {
+public:
+    virtual ~PresenterOverlay() = default;
+    virtual core::Status attach(const PresenterTarget& target) = 0;  // once, from setOverlay
+    virtual void record(VkCommandBuffer cmd) = 0;                     // inside the render pass, each frame
+    virtual void detach() = 0;                                        // the device is idle and about to go
+};
 
 class VkPresenter {
 public:
@@ -31,6 +55,10 @@ public:
     // fbWidth x fbHeight. With `shot`, the swapchain image is read back after the copy (what the
     // window shows, cropped to the picture). `presented` is false when the window is minimised.
     core::Status present(const core::Image& picture, int fbWidth, int fbHeight, core::Image* shot, bool& presented);
+
+    // Draws `overlay` (not owned; it outlives the presenter or is removed with nullptr) over every
+    // picture from now on. Creates the render pass and attaches the overlay.
+    core::Status setOverlay(PresenterOverlay* overlay);
 
     // Device, driver, API version, surface format, present mode and image count, one per line.
     std::string info() const;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include "app/viewer/script.h"
@@ -148,6 +149,34 @@ TEST(ViewerWindow, TutorDragChangesBothImagesTheSameWay) {
     ASSERT_TRUE(backends().vk->render(undragged.frame(kW, kH), before).ok());
     EXPECT_GT(rgbDiffering(r.shot, 0, before), 100u) << "the drags did not change the GL picture";
     EXPECT_GT(rgbDiffering(r.shot, kW + kGap, before), 100u) << "the drags did not change the Vulkan picture";
+}
+
+// The tutor panel is drawn by Dear ImGui's own backends: OpenGL2 into the GL window's back buffer,
+// Vulkan into the swapchain image. Right of the picture (which stays exact) the screenshot holds
+// the panel: white text on ImGui's dark style, many colours, not the black the window is cleared to.
+TEST(ViewerWindow, TutorPanelIsDrawnByImGuiBackends) {
+    for (const std::string backend : {"gl", "vk"}) {
+        SCOPED_TRACE(backend);
+        Shots r;
+        runViewer(backend, r, kScript, "--tutor");
+        if (HasFatalFailure()) return;
+        ASSERT_EQ(r.shot.width, kW + 460);  // cmd_view.cpp's kPanel
+        ASSERT_EQ(r.shot.height, kH);
+        EXPECT_EQ(rgbDiffering(r.shot, 0, backend == "gl" ? r.gl : r.vk), 0u);
+        std::size_t white = 0, black = 0, total = 0;
+        std::set<std::uint32_t> colours;
+        for (int y = 0; y < kH; y++)
+            for (int x = kW; x < r.shot.width; x++) {
+                const std::uint8_t* p = &r.shot.rgba[(std::size_t(y) * r.shot.width + x) * 4];
+                white += p[0] >= 200 && p[1] >= 200 && p[2] >= 200;
+                black += p[0] == 0 && p[1] == 0 && p[2] == 0;
+                colours.insert(std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]);
+                total++;
+            }
+        EXPECT_GT(white, total / 100) << "no text in the panel";
+        EXPECT_LT(black, total / 2) << "the panel was not drawn";
+        EXPECT_GT(colours.size(), 20u);
+    }
 }
 
 // A scripted resize: the GL window's FBO and the Vulkan swapchain are recreated, the projection

@@ -1,4 +1,4 @@
-// app/viewer/tutor.cpp — the panel's content and the CPU rasteriser for ImGui's draw lists.
+// app/viewer/tutor.cpp — the panel's content (Dear ImGui widgets); drawn by app/viewer/tutor_window.
 #include "app/viewer/tutor.h"
 
 #include <imgui.h>
@@ -43,59 +43,10 @@ const char* gl(core::CullMode c) {
     }
 }
 
-// --- the CPU rasteriser: ImDrawData -> RGBA, alpha-blended, scissored ---
-struct Raster {
-    const std::uint8_t* atlas = nullptr;  // RGBA32
-    int atlasW = 0, atlasH = 0;
-
-    void triangle(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c, const ImVec4& clip, core::Image& out) const {
-        const float x0 = std::max(clip.x, std::min({a.pos.x, b.pos.x, c.pos.x})), x1 = std::min(clip.z, std::max({a.pos.x, b.pos.x, c.pos.x}));
-        const float y0 = std::max(clip.y, std::min({a.pos.y, b.pos.y, c.pos.y})), y1 = std::min(clip.w, std::max({a.pos.y, b.pos.y, c.pos.y}));
-        const float area = (b.pos.x - a.pos.x) * (c.pos.y - a.pos.y) - (b.pos.y - a.pos.y) * (c.pos.x - a.pos.x);
-        if (area == 0.0f) return;
-        const int ix0 = std::max(0, int(std::floor(x0))), ix1 = std::min(out.width, int(std::ceil(x1)));
-        const int iy0 = std::max(0, int(std::floor(y0))), iy1 = std::min(out.height, int(std::ceil(y1)));
-        for (int y = iy0; y < iy1; y++)
-            for (int x = ix0; x < ix1; x++) {
-                const float px = float(x) + 0.5f, py = float(y) + 0.5f;
-                const float w0 = ((b.pos.x - px) * (c.pos.y - py) - (b.pos.y - py) * (c.pos.x - px)) / area;
-                const float w1 = ((c.pos.x - px) * (a.pos.y - py) - (c.pos.y - py) * (a.pos.x - px)) / area;
-                const float w2 = 1.0f - w0 - w1;
-                if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-                const float u = w0 * a.uv.x + w1 * b.uv.x + w2 * c.uv.x, v = w0 * a.uv.y + w1 * b.uv.y + w2 * c.uv.y;
-                const int tx = std::clamp(int(u * float(atlasW)), 0, atlasW - 1), ty = std::clamp(int(v * float(atlasH)), 0, atlasH - 1);
-                const std::uint8_t* t = &atlas[(std::size_t(ty) * atlasW + tx) * 4];
-                float col[4];
-                for (int k = 0; k < 4; k++) {
-                    const float ca = float((a.col >> (8 * k)) & 0xFF), cb = float((b.col >> (8 * k)) & 0xFF), cc = float((c.col >> (8 * k)) & 0xFF);
-                    col[k] = (w0 * ca + w1 * cb + w2 * cc) / 255.0f * (float(t[k]) / 255.0f);
-                }
-                std::uint8_t* d = &out.rgba[(std::size_t(y) * out.width + x) * 4];
-                for (int k = 0; k < 3; k++) d[k] = std::uint8_t(std::lround(col[k] * 255.0f * col[3] + float(d[k]) * (1.0f - col[3])));
-                d[3] = 255;
-            }
-    }
-
-    void draw(const ImDrawData* dd, core::Image& out) const {
-        for (int n = 0; n < dd->CmdListsCount; n++) {
-            const ImDrawList* list = dd->CmdLists[n];
-            for (const ImDrawCmd& cmd : list->CmdBuffer) {
-                if (cmd.UserCallback) continue;
-                for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
-                    const ImDrawIdx* idx = &list->IdxBuffer[int(cmd.IdxOffset + i)];
-                    triangle(list->VtxBuffer[int(cmd.VtxOffset + idx[0])], list->VtxBuffer[int(cmd.VtxOffset + idx[1])],
-                             list->VtxBuffer[int(cmd.VtxOffset + idx[2])], cmd.ClipRect, out);
-                }
-            }
-        }
-    }
-};
-
 }  // namespace
 
 struct Tutor::Impl {
     ImGuiContext* ctx = nullptr;
-    Raster raster;
 };
 
 Tutor::Tutor() : impl_(std::make_unique<Impl>()) {
@@ -104,11 +55,6 @@ Tutor::Tutor() : impl_(std::make_unique<Impl>()) {
     ImGui::SetCurrentContext(impl_->ctx);
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // nothing written beside the user's files
-    unsigned char* px = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
-    io.Fonts->SetTexID(ImTextureID(intptr_t(1)));
-    impl_->raster = {px, w, h};
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 0;
 }
@@ -120,16 +66,17 @@ bool Tutor::wantsMouse() const {
     return ImGui::GetIO().WantCaptureMouse;
 }
 
-void Tutor::draw(ViewState& st, const core::Frame& frame, const TutorInfo& info, const TutorInput& in, double dt, int w, int h, core::Image& out) {
+ImGuiContext* Tutor::context() const { return impl_->ctx; }
+
+ImDrawData* Tutor::drawData() const {
     ImGui::SetCurrentContext(impl_->ctx);
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(float(w), float(h));
-    io.DeltaTime = dt > 0 ? float(dt) : 1.0f / 60;
-    io.MousePos = ImVec2(in.mouseX, in.mouseY);
-    io.MouseDown[0] = in.mouseDown;
-    io.MouseWheel = in.wheel;
+    return ImGui::GetDrawData();
+}
+
+void Tutor::layout(ViewState& st, const core::Frame& frame, const TutorInfo& info, int x, int w, int h) {
+    ImGui::SetCurrentContext(impl_->ctx);
     ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowPos(ImVec2(float(x), 0));
     ImGui::SetNextWindowSize(ImVec2(float(w), float(h)));
     ImGui::Begin("Tutor", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
 
@@ -275,9 +222,6 @@ void Tutor::draw(ViewState& st, const core::Frame& frame, const TutorInfo& info,
     }
     ImGui::End();
     ImGui::Render();
-    out.resize(w, h);
-    std::fill(out.rgba.begin(), out.rgba.end(), std::uint8_t(0));
-    impl_->raster.draw(ImGui::GetDrawData(), out);
 }
 
 }  // namespace lockstep::app::viewer

@@ -1,5 +1,4 @@
-// app/viewer/tutor.h — the tutor panel (Dear ImGui, drawn on the CPU), in the spirit of Nate
-// Robins' OpenGL tutors.
+// app/viewer/tutor.h — the tutor panel (Dear ImGui), in the spirit of Nate Robins' OpenGL tutors.
 //
 // For the selected node it shows the GL calls the frame makes for it as code (projection,
 // glLoadMatrixd(C), glLightfv(GL_LIGHTi, GL_POSITION, ...) under the modelview they are given
@@ -10,10 +9,9 @@
 // or after gluLookAt; translate before or after rotate). Every change goes through ViewState's
 // drag*/toggle* functions, so both backends get it in the same Frame.
 //
-// ImGui draws into an RGBA picture with a small CPU rasteriser (textured triangles, scissor,
-// alpha blending; the font atlas at 1:1, sampled nearest): one code path for the GL window, the
-// Vulkan swapchain and the split view, and no second GL library in the process (imgui's OpenGL2
-// backend would link libGL, see docs/design-notes.md). No GL, Vulkan or window headers here.
+// This file lays the panel out; ImGui's own backends (GLFW for input, OpenGL2 in the GL window,
+// Vulkan in the presenter's swapchain) feed and draw it: app/viewer/tutor_window.h. No GL, Vulkan
+// or window headers here.
 #pragma once
 #include <memory>
 #include <string>
@@ -21,13 +19,10 @@
 #include "app/viewer/view_state.h"
 #include "core/image.h"
 
-namespace lockstep::app::viewer {
+struct ImDrawData;
+struct ImGuiContext;
 
-struct TutorInput {
-    float mouseX = -1, mouseY = -1;  // in panel pixels; outside = -1
-    bool mouseDown = false;
-    float wheel = 0;
-};
+namespace lockstep::app::viewer {
 
 struct TutorInfo {
     std::string backend;                 // "gl", "vk", "split"
@@ -43,8 +38,11 @@ public:
     Tutor(const Tutor&) = delete;
     Tutor& operator=(const Tutor&) = delete;
 
-    // Lays out the panel for `frame` (changes go to `state`) and draws it into `out` (w x h).
-    void draw(ViewState& state, const core::Frame& frame, const TutorInfo& info, const TutorInput& in, double dt, int w, int h, core::Image& out);
+    // Lays out the panel for `frame` at window pixels x..x+w, 0..h (changes go to `state`) and ends
+    // ImGui's frame. The platform and renderer backends' NewFrame come first (TutorWindow::newFrame).
+    void layout(ViewState& state, const core::Frame& frame, const TutorInfo& info, int x, int w, int h);
+    ImDrawData* drawData() const;  // what layout() made, for the renderer backend
+    ImGuiContext* context() const;
     bool wantsMouse() const;  // the pointer is over a widget (don't orbit)
     int selected = -1;        // index into frame.draws; -1: the first node that has a glRotated of its own
 
