@@ -102,6 +102,60 @@ struct VkPresenter::Impl {
         return {};
     }
 
+    // --- 3. physical device (llvmpipe first, as VkBackend) and a queue that transfers and presents ---
+    Status pickDevice() {
+        uint32_t n = 0;
+        VK_TRY(vk.EnumeratePhysicalDevices(instance, &n, nullptr));
+        std::vector<VkPhysicalDevice> devs(n);
+        VK_TRY(vk.EnumeratePhysicalDevices(instance, &n, devs.data()));
+        std::stable_sort(devs.begin(), devs.end(), [this](VkPhysicalDevice a, VkPhysicalDevice b) {
+            VkPhysicalDeviceProperties pa, pb;
+            vk.GetPhysicalDeviceProperties(a, &pa);
+            vk.GetPhysicalDeviceProperties(b, &pb);
+            return std::strstr(pa.deviceName, "llvmpipe") && !std::strstr(pb.deviceName, "llvmpipe");
+        });
+        for (VkPhysicalDevice d : devs) {
+            uint32_t qn = 0;
+            vk.GetPhysicalDeviceQueueFamilyProperties(d, &qn, nullptr);
+            std::vector<VkQueueFamilyProperties> q(qn);
+            vk.GetPhysicalDeviceQueueFamilyProperties(d, &qn, q.data());
+            for (uint32_t i = 0; i < qn && !physical; i++) {
+                VkBool32 present = VK_FALSE;
+                vk.GetPhysicalDeviceSurfaceSupportKHR(d, i, surface, &present);
+                if (present && (q[i].queueFlags & (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_TRANSFER_BIT))) {
+                    physical = d;
+                    family = i;
+                }
+            }
+            if (physical) break;
+        }
+        if (!physical) return Status::error("backend_vk: presenter: no Vulkan device can present to this X11 window");
+        return {};
+    }
+
+    // --- 6. command buffer and synchronisation ---
+    Status createSync() {
+        VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;  // reset whole before each frame's recording
+        pci.queueFamilyIndex = family;
+        VK_TRY(vk.CreateCommandPool(device, &pci, nullptr, &pool));
+        VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        cai.commandPool = pool;
+        cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        cai.commandBufferCount = 1;
+        VK_TRY(vk.AllocateCommandBuffers(device, &cai, &cmd));
+        VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VK_TRY(vk.CreateSemaphore(device, &sem, nullptr, &acquired));
+        VK_TRY(vk.CreateSemaphore(device, &sem, nullptr, &done));
+        VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VK_TRY(vk.CreateFence(device, &fci, nullptr, &fence));
+        return {};
+    }
+
+    void upload(const core::Image& pic, uint32_t w, uint32_t h);
+    Status record(uint32_t index, uint32_t w, uint32_t h, bool wantShot, VkBufferImageCopy& shotRegion);
+    Status submit(const VkBufferImageCopy* shotRegion, core::Image* shot);
+
     void freeFramebuffers() {
         for (VkFramebuffer f : framebuffers) vk.DestroyFramebuffer(device, f, nullptr);
         for (VkImageView v : views) vk.DestroyImageView(device, v, nullptr);
@@ -248,33 +302,7 @@ Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::uniqu
     sci.dpy = static_cast<Display*>(x11Display);
     sci.window = Window(x11Window);
     VK_TRY(vk.CreateXlibSurfaceKHR(m.instance, &sci, nullptr, &m.surface));
-    // --- 3. physical device (llvmpipe first, as VkBackend) and a queue that transfers and presents ---
-    uint32_t n = 0;
-    VK_TRY(vk.EnumeratePhysicalDevices(m.instance, &n, nullptr));
-    std::vector<VkPhysicalDevice> devs(n);
-    VK_TRY(vk.EnumeratePhysicalDevices(m.instance, &n, devs.data()));
-    std::stable_sort(devs.begin(), devs.end(), [&vk](VkPhysicalDevice a, VkPhysicalDevice b) {
-        VkPhysicalDeviceProperties pa, pb;
-        vk.GetPhysicalDeviceProperties(a, &pa);
-        vk.GetPhysicalDeviceProperties(b, &pb);
-        return std::strstr(pa.deviceName, "llvmpipe") && !std::strstr(pb.deviceName, "llvmpipe");
-    });
-    for (VkPhysicalDevice d : devs) {
-        uint32_t qn = 0;
-        vk.GetPhysicalDeviceQueueFamilyProperties(d, &qn, nullptr);
-        std::vector<VkQueueFamilyProperties> q(qn);
-        vk.GetPhysicalDeviceQueueFamilyProperties(d, &qn, q.data());
-        for (uint32_t i = 0; i < qn && !m.physical; i++) {
-            VkBool32 present = VK_FALSE;
-            vk.GetPhysicalDeviceSurfaceSupportKHR(d, i, m.surface, &present);
-            if (present && (q[i].queueFlags & (VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_TRANSFER_BIT))) {
-                m.physical = d;
-                m.family = i;
-            }
-        }
-        if (m.physical) break;
-    }
-    if (!m.physical) return Status::error("backend_vk: presenter: no Vulkan device can present to this X11 window");
+    LOCKSTEP_TRY(m.pickDevice());
     vk.GetPhysicalDeviceProperties(m.physical, &m.props);
     // --- 4. device with VK_KHR_swapchain ---
     const float prio = 1.0f;
@@ -302,21 +330,7 @@ Status VkPresenter::create(void* x11Display, unsigned long x11Window, std::uniqu
         for (const auto& f : formats)
             if (!found && f.format == want) { m.format = f; found = true; }
     if (!found) return Status::error("backend_vk: presenter: the surface offers neither B8G8R8A8_UNORM nor R8G8B8A8_UNORM");
-    // --- 6. command buffer and synchronisation ---
-    VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pci.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;  // reset whole before each frame's recording
-    pci.queueFamilyIndex = m.family;
-    VK_TRY(vk.CreateCommandPool(m.device, &pci, nullptr, &m.pool));
-    VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    cai.commandPool = m.pool;
-    cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    cai.commandBufferCount = 1;
-    VK_TRY(vk.AllocateCommandBuffers(m.device, &cai, &m.cmd));
-    VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    VK_TRY(vk.CreateSemaphore(m.device, &sem, nullptr, &m.acquired));
-    VK_TRY(vk.CreateSemaphore(m.device, &sem, nullptr, &m.done));
-    VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VK_TRY(vk.CreateFence(m.device, &fci, nullptr, &m.fence));
+    LOCKSTEP_TRY(m.createSync());
     out = std::move(p);
     return {};
 }
@@ -335,6 +349,104 @@ void barrier(Vk& vk, VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkI
 }
 }  // namespace
 
+// --- one frame, in phases ---
+
+// The picture's rows into the staging buffer, in the swapchain's byte order (w x h of it).
+void VkPresenter::Impl::upload(const core::Image& pic, uint32_t w, uint32_t h) {
+    const bool bgra = format.format == VK_FORMAT_B8G8R8A8_UNORM;
+    auto* dst = static_cast<std::uint8_t*>(stagingPtr);
+    for (uint32_t y = 0; y < h; y++)
+        for (uint32_t x = 0; x < w; x++) {
+            const std::uint8_t* s = &pic.rgba[(std::size_t(y) * pic.width + x) * 4];
+            std::uint8_t* d = &dst[(std::size_t(y) * w + x) * 4];
+            d[0] = bgra ? s[2] : s[0];
+            d[1] = s[1];
+            d[2] = bgra ? s[0] : s[2];
+            d[3] = 255;
+        }
+}
+
+// UNDEFINED -> TRANSFER_DST, [clear], copy, [overlay pass], [TRANSFER_SRC + copy out], PRESENT_SRC.
+// `shotRegion` is what a screenshot holds: the picture, or with an overlay the whole image.
+Status VkPresenter::Impl::record(uint32_t index, uint32_t w, uint32_t h, bool wantShot, VkBufferImageCopy& shotRegion) {
+    const VkImage image = images[index];
+    VK_TRY(vk.ResetCommandPool(device, pool, 0));
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_TRY(vk.BeginCommandBuffer(cmd, &bi));
+    barrier(vk, cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
+    if (w < extent.width || h < extent.height) {
+        const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vk.CmdClearColorImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
+        barrier(vk, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
+                VK_ACCESS_TRANSFER_WRITE_BIT);
+    }
+    VkBufferImageCopy region{};
+    region.bufferRowLength = w;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {w, h, 1};
+    if (w && h) vk.CmdCopyBufferToImage(cmd, staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    shotRegion = region;
+    if (overlay) {
+        shotRegion.bufferRowLength = extent.width;
+        shotRegion.imageExtent = {extent.width, extent.height, 1};
+    }
+    if (overlay && index < framebuffers.size()) {  // the overlay, over the copied picture
+        VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+        rbi.renderPass = renderPass;
+        rbi.framebuffer = framebuffers[index];
+        rbi.renderArea = {{0, 0}, extent};
+        vk.CmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
+        overlay->record(cmd);
+        vk.CmdEndRenderPass(cmd);
+    }
+    VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    if (wantShot) {
+        barrier(vk, cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+        layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        vk.CmdCopyImageToBuffer(cmd, image, layout, readback, 1, &shotRegion);
+        VkBufferMemoryBarrier bb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+        bb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        bb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        bb.srcQueueFamilyIndex = bb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        bb.buffer = readback;
+        bb.size = VK_WHOLE_SIZE;
+        vk.CmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &bb, 0, nullptr);
+    }
+    barrier(vk, cmd, image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0);
+    VK_TRY(vk.EndCommandBuffer(cmd));
+    return {};
+}
+
+// Submit after the acquire, wait on the fence, then the screenshot's bytes back in RGBA order.
+Status VkPresenter::Impl::submit(const VkBufferImageCopy* shotRegion, core::Image* shot) {
+    const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.waitSemaphoreCount = 1;
+    si.pWaitSemaphores = &acquired;
+    si.pWaitDstStageMask = &waitStage;
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &cmd;
+    si.signalSemaphoreCount = 1;
+    si.pSignalSemaphores = &done;
+    VK_TRY(vk.ResetFences(device, 1, &fence));
+    VK_TRY(vk.QueueSubmit(queue, 1, &si, fence));
+    VK_TRY(vk.WaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    if (!shot) return {};
+    const bool bgra = format.format == VK_FORMAT_B8G8R8A8_UNORM;
+    const uint32_t sw = shotRegion->imageExtent.width, sh = shotRegion->imageExtent.height;
+    shot->resize(int(sw), int(sh));
+    const auto* src = static_cast<const std::uint8_t*>(readbackPtr);
+    for (std::size_t i = 0; i < std::size_t(sw) * sh; i++) {
+        shot->rgba[i * 4 + 0] = bgra ? src[i * 4 + 2] : src[i * 4 + 0];
+        shot->rgba[i * 4 + 1] = src[i * 4 + 1];
+        shot->rgba[i * 4 + 2] = bgra ? src[i * 4 + 0] : src[i * 4 + 2];
+        shot->rgba[i * 4 + 3] = src[i * 4 + 3];
+    }
+    return {};
+}
+
 Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Image* shot, bool& presented) {
     Impl& m = *impl_;
     Vk& vk = m.vk;
@@ -352,93 +464,13 @@ Status VkPresenter::present(const core::Image& pic, int fbW, int fbH, core::Imag
     }
     if (r != VK_SUCCESS && r != VK_SUBOPTIMAL_KHR) return vkError("vkAcquireNextImageKHR", r, __FILE__, __LINE__);
 
-    // --- upload: the picture's rows into the staging buffer, in the swapchain's byte order ---
     const uint32_t w = std::min(uint32_t(pic.width), m.extent.width), h = std::min(uint32_t(pic.height), m.extent.height);
     LOCKSTEP_TRY(m.ensureBuffers(VkDeviceSize(m.extent.width) * m.extent.height * 4));
-    const bool bgra = m.format.format == VK_FORMAT_B8G8R8A8_UNORM;
-    auto* dst = static_cast<std::uint8_t*>(m.stagingPtr);
-    for (uint32_t y = 0; y < h; y++)
-        for (uint32_t x = 0; x < w; x++) {
-            const std::uint8_t* s = &pic.rgba[(std::size_t(y) * pic.width + x) * 4];
-            std::uint8_t* d = &dst[(std::size_t(y) * w + x) * 4];
-            d[0] = bgra ? s[2] : s[0];
-            d[1] = s[1];
-            d[2] = bgra ? s[0] : s[2];
-            d[3] = 255;
-        }
+    m.upload(pic, w, h);
+    VkBufferImageCopy shotRegion{};
+    LOCKSTEP_TRY(m.record(index, w, h, shot != nullptr, shotRegion));
+    LOCKSTEP_TRY(m.submit(&shotRegion, shot));
 
-    VkImage image = m.images[index];
-    VK_TRY(vk.ResetCommandPool(m.device, m.pool, 0));
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_TRY(vk.BeginCommandBuffer(m.cmd, &bi));
-    barrier(vk, m.cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
-    if (w < m.extent.width || h < m.extent.height) {
-        const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
-        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vk.CmdClearColorImage(m.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
-        barrier(vk, m.cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
-                VK_ACCESS_TRANSFER_WRITE_BIT);
-    }
-    VkBufferImageCopy region{};
-    region.bufferRowLength = w;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {w, h, 1};
-    if (w && h) vk.CmdCopyBufferToImage(m.cmd, m.staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    // A screenshot is what the window shows: the picture, or with an overlay the whole image.
-    VkBufferImageCopy shotRegion = region;
-    if (m.overlay) {
-        shotRegion.bufferRowLength = m.extent.width;
-        shotRegion.imageExtent = {m.extent.width, m.extent.height, 1};
-    }
-    if (m.overlay && index < m.framebuffers.size()) {  // the overlay, over the copied picture
-        VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-        rbi.renderPass = m.renderPass;
-        rbi.framebuffer = m.framebuffers[index];
-        rbi.renderArea = {{0, 0}, m.extent};
-        vk.CmdBeginRenderPass(m.cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
-        m.overlay->record(m.cmd);
-        vk.CmdEndRenderPass(m.cmd);
-    }
-    VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    if (shot) {
-        barrier(vk, m.cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-        layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        vk.CmdCopyImageToBuffer(m.cmd, image, layout, m.readback, 1, &shotRegion);
-        VkBufferMemoryBarrier bb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-        bb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-        bb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-        bb.srcQueueFamilyIndex = bb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        bb.buffer = m.readback;
-        bb.size = VK_WHOLE_SIZE;
-        vk.CmdPipelineBarrier(m.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &bb, 0, nullptr);
-    }
-    barrier(vk, m.cmd, image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0);
-    VK_TRY(vk.EndCommandBuffer(m.cmd));
-
-    const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
-    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    si.waitSemaphoreCount = 1;
-    si.pWaitSemaphores = &m.acquired;
-    si.pWaitDstStageMask = &waitStage;
-    si.commandBufferCount = 1;
-    si.pCommandBuffers = &m.cmd;
-    si.signalSemaphoreCount = 1;
-    si.pSignalSemaphores = &m.done;
-    VK_TRY(vk.ResetFences(m.device, 1, &m.fence));
-    VK_TRY(vk.QueueSubmit(m.queue, 1, &si, m.fence));
-    VK_TRY(vk.WaitForFences(m.device, 1, &m.fence, VK_TRUE, UINT64_MAX));
-    if (shot) {
-        const uint32_t sw = shotRegion.imageExtent.width, sh = shotRegion.imageExtent.height;
-        shot->resize(int(sw), int(sh));
-        const auto* src = static_cast<const std::uint8_t*>(m.readbackPtr);
-        for (std::size_t i = 0; i < std::size_t(sw) * sh; i++) {
-            shot->rgba[i * 4 + 0] = bgra ? src[i * 4 + 2] : src[i * 4 + 0];
-            shot->rgba[i * 4 + 1] = src[i * 4 + 1];
-            shot->rgba[i * 4 + 2] = bgra ? src[i * 4 + 0] : src[i * 4 + 2];
-            shot->rgba[i * 4 + 3] = src[i * 4 + 3];
-        }
-    }
     VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
     pi.waitSemaphoreCount = 1;
     pi.pWaitSemaphores = &m.done;
