@@ -302,7 +302,7 @@ void frameFeatures(const core::Frame& f, Features& out) {
                 "shaders/ff.vert, shaders/ff.frag");
 }
 
-void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
+void drawFeatures(const core::Frame& f, const core::Draw& d, const core::ff::DeviceLimits& limits, Features& out) {
     if (!d.mesh) return;
     const core::RenderState& st = d.state;
     const core::Mesh& m = *d.mesh;
@@ -312,10 +312,6 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, Features& out) {
     // The rules backend_vk follows for this draw, from the same API-neutral plan (core/ff/plan.h).
     std::size_t index = 0;
     while (index < f.draws.size() && &f.draws[index] != &d) index++;
-    core::ff::DeviceLimits limits;
-    limits.maxPointSize = 1e9f; limits.maxLineWidth = 1e9f;
-    limits.maxViewport[0] = limits.maxViewport[1] = 16384.0f;  // lavapipe's maxViewportDimensions
-    limits.viewportBounds[0] = -32768.0f; limits.viewportBounds[1] = 32767.0f;
     const core::ff::DrawPlan plan = core::ff::planDraw(f, index, limits);
     const core::Prim mode = m.mode;
     const bool flat = st.shadeModel == core::ShadeModel::Flat;
@@ -755,6 +751,7 @@ int run(const ExplainArgs& args) {
 
     core::Image gl, vk;
     core::Trace glTrace, vkTrace;
+    core::ff::DeviceLimits limits;  // the Vulkan device's, which backend_vk plans with
     {
         std::unique_ptr<backend_gl::GlBackend> b;
         core::Status s = backend_gl::createGlBackend(driver, b);
@@ -774,11 +771,12 @@ int run(const ExplainArgs& args) {
         b->setTrace(nullptr);
         const auto d = b->device();
         r.vkDevice = d.driver + " | " + d.renderer;
+        limits = b->limits();
     }
     r.glCalls = shortened(glTrace, r.glTotal);
     r.vkCalls = shortened(vkTrace, r.vkTotal);
     frameFeatures(c.frame, r.features);
-    for (const core::Draw& d : c.frame.draws) drawFeatures(c.frame, d, r.features);
+    for (const core::Draw& d : c.frame.draws) drawFeatures(c.frame, d, limits, r.features);
     r.agreement = measure(c, ex, args.glDriver, gl, vk);
 
     const std::string out = args.format == "md" ? mdReport(r) : textReport(r);

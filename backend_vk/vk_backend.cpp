@@ -600,6 +600,7 @@ std::size_t VkBackend::validationMessageCount() const { return impl_->ctx.messag
 const std::vector<std::string>& VkBackend::validationMessages() const { return impl_->ctx.messages; }
 const std::vector<std::string>& VkBackend::validationAdvice() const { return impl_->ctx.advice; }
 std::size_t VkBackend::expectedValidationNotes() const { return impl_->ctx.expectedNotes; }
+const core::ff::DeviceLimits& VkBackend::limits() const { return impl_->ctx.limits; }
 
 Status createVkBackend(const VkOptions& options, std::unique_ptr<VkBackend>& out) {
     std::unique_ptr<VkBackend> b(new VkBackend());

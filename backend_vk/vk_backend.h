@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/backend.h"
+#include "core/ff/plan.h"
 #include "core/trace.h"
 
 namespace lockstep::backend_vk {
@@ -59,6 +60,8 @@ public:
     // VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT). Reported, not failures;
     // the layer's notes on the special-use extensions Lockstep needs are counted apart.
     const std::vector<std::string>& validationAdvice() const;
+    // The device's point, line and viewport limits, as the plan (core/ff/plan.h) uses them.
+    const core::ff::DeviceLimits& limits() const;
     std::size_t expectedValidationNotes() const;
 
     struct Impl;  // defined in vk_backend.cpp
