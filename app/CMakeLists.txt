@@ -20,6 +20,8 @@ if(LOCKSTEP_VIEWER)
 endif()
 # `lockstep conform`: worker processes, baselines, shards, suites (docs/conformance.md).
 target_sources(lockstep PRIVATE baseline.cpp conform_json.cpp conform_pool.cpp conform_shard.cpp conform_suite.cpp conform_worker.cpp)
+# The first divergent draw, shared by `conform --bisect` and `render --bisect`.
+target_sources(lockstep PRIVATE bisect.cpp)
 # The run block of a conformance report names the commit (read again at run time when the tree is there).
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --tags OUTPUT_VARIABLE LOCKSTEP_GIT_DESCRIBE
   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

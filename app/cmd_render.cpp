@@ -6,6 +6,7 @@
 #include <string>
 #include <tuple>
 
+#include "app/bisect.h"
 #include "app/commands.h"
 #include "app/diagnose.h"
 #include "backend_gl/gl_backend.h"
@@ -29,6 +30,7 @@ struct RenderArgs {
     std::vector<std::string> controls;  // name=value
     bool validation = false;
     bool trace = false;
+    bool bisect = false;  // on a disagreement, the first draw whose buffers differ (bisect.json)
     std::string shader = "exact";  // the Vulkan vertex stage: exact or textbook
     std::string maxMemory;               // --max-memory SIZE
     std::vector<std::string> limits;     // --limit NAME=VALUE
@@ -38,7 +40,7 @@ struct RenderArgs {
 // by a run that was killed) are removed from the folder before a run, so no file of an earlier
 // run stays beside the new ones and nothing else in the folder is touched.
 const char* const kOwnedOutputs[] = {"gl.png", "vk.png", "diff.png", "mask.png", "side-by-side.png", "gl-depth.png", "vk-depth.png",
-                                     "gl-calls.txt", "vk-calls.txt"};
+                                     "gl-calls.txt", "vk-calls.txt", "bisect.json"};
 
 bool ownedName(const std::string& f) {
     for (const char* o : kOwnedOutputs) {
@@ -97,6 +99,7 @@ int run(const RenderArgs& a) {
     const bool wantGl = a.backend == "gl" || a.backend == "both";
     const bool wantVk = a.backend == "vk" || a.backend == "both";
     if (!wantGl && !wantVk) return fail(kBadInput, "--backend '" + a.backend + "': expected gl, vk or both");
+    if (a.bisect && !(wantGl && wantVk)) return fail(kBadInput, "--bisect compares GL with Vulkan: it needs --backend both, not '" + a.backend + "'");
     backend_gl::GlDriver driver;
     if (!backend_gl::parseGlDriver(a.glDriver, driver))
         return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
@@ -217,6 +220,14 @@ int run(const RenderArgs& a) {
         if (glBackend) glBackend->setTrace(nullptr);
         if (vkBackend) vkBackend->setTrace(nullptr);
         std::printf("%s", describeDisagreement(frame, gl, vk, cmp, glBackend.get(), vkBackend.get()).c_str());
+        if (a.bisect) {
+            const nlohmann::json b = bisect(frame, tol, *glBackend, *vkBackend);
+            std::printf("%s", describeBisect(b).c_str());
+            if (core::Status w = core::writeFileWhole(dir + "bisect.json", b.dump(1) + "\n"); !w) return fail(kOutput, w.message());
+            std::printf("wrote  %sbisect.json\n", dir.c_str());
+        }
+    } else if (a.bisect) {
+        std::printf("bisect  not run: the buffers agree bit for bit, no draw differs (no bisect.json)\n");
     }
     return cmp.pass() ? kOk : kMismatch;
 }
@@ -235,6 +246,7 @@ void addRender(CLI::App& app, int& result) {
     cmd->add_option("--control", args->controls, "set a control, NAME=VALUE (repeatable; `lockstep list` shows each model's)");
     cmd->add_flag("--validation", args->validation, "enable the Vulkan validation layers; any message fails");
     cmd->add_flag("--trace", args->trace, "also write the API calls each backend made: gl-calls.txt and vk-calls.txt");
+    cmd->add_flag("--bisect", args->bisect, "when GL and Vulkan disagree, read back after every draw on both and name the first draw whose buffers differ, with its state and calls (bisect.json)");
     cmd->add_option("--shader", args->shader, "the Vulkan vertex stage: exact (Mesa's program, op for op) or textbook (the GL 2.1 equations written plainly)")
         ->check(CLI::IsMember({"exact", "textbook"}))->capture_default_str();
     cmd->add_option("--max-memory", args->maxMemory, "memory a model file may make Lockstep allocate, e.g. 8G (default 4G; same as --limit memory=SIZE)");

@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "app/bisect.h"
 #include "app/commands.h"
 #include "app/report.h"
 #include "backend_gl/gl_backend.h"
@@ -65,130 +66,6 @@ core::Status saveGlImage(const std::string& dir, const std::string& name, const 
     const std::int32_t wh[2] = {im.width, im.height};
     const bool ok = std::fwrite(wh, sizeof wh, 1, f) == 1 && std::fwrite(im.depth.data(), sizeof(float), im.depth.size(), f) == im.depth.size();
     return std::fclose(f) == 0 && ok ? core::Status{} : core::Status::error(base + ".depth: write failed");
-}
-
-std::uint32_t d24(float d) { return std::uint32_t(std::lround(double(std::clamp(d, 0.0f, 1.0f)) * 16777215.0)); }
-
-// Depth difference in D24 steps, amplified so that a one-step difference is visible: black where
-// equal, then a log ramp from dark red (1 step) to yellow-white (the largest difference).
-std::vector<std::uint8_t> depthDiffPng(const core::Image& a, const core::Image& b, Json& worst) {
-    worst = Json::array();
-    if (a.width != b.width || a.height != b.height || a.depth.empty()) return {};
-    std::vector<std::uint32_t> diff(a.depth.size());
-    std::uint32_t maxDiff = 0;
-    for (std::size_t i = 0; i < diff.size(); i++) {
-        const std::uint32_t x = d24(a.depth[i]), y = d24(b.depth[i]);
-        diff[i] = x > y ? x - y : y - x;
-        maxDiff = std::max(maxDiff, diff[i]);
-    }
-    if (maxDiff == 0) return {};
-    std::vector<std::size_t> order(diff.size());
-    for (std::size_t i = 0; i < order.size(); i++) order[i] = i;
-    const std::size_t k = std::min<std::size_t>(8, order.size());
-    std::partial_sort(order.begin(), order.begin() + long(k), order.end(), [&](std::size_t p, std::size_t q) { return diff[p] > diff[q] || (diff[p] == diff[q] && p < q); });
-    for (std::size_t i = 0; i < k && diff[order[i]] > 0; i++) {
-        const std::size_t p = order[i];
-        worst.push_back(Json{{"x", int(p % std::size_t(a.width))}, {"y", int(p / std::size_t(a.width))}, {"gl", d24(a.depth[p])}, {"vk", d24(b.depth[p])}, {"diff", diff[p]}});
-    }
-    core::Image v;
-    v.resize(a.width, a.height);
-    const double top = std::log2(1.0 + maxDiff);
-    for (std::size_t i = 0; i < diff.size(); i++) {
-        std::uint8_t* px = &v.rgba[i * 4];
-        px[3] = 255;
-        if (!diff[i]) continue;
-        const double t = top > 0 ? std::log2(1.0 + diff[i]) / top : 1.0;  // (0, 1]
-        px[0] = std::uint8_t(96 + 159 * std::min(1.0, t * 1.5));
-        px[1] = std::uint8_t(255 * std::max(0.0, t * 1.5 - 0.5));
-        px[2] = std::uint8_t(255 * std::max(0.0, t * 2.0 - 1.0));
-    }
-    return core::encodeColorPng(v);
-}
-
-Json vec(const glm::vec4& v) { return Json{v.x, v.y, v.z, v.w}; }
-
-const char* cullName(core::CullMode m) {
-    switch (m) { case core::CullMode::None: return "disabled"; case core::CullMode::Front: return "GL_FRONT"; case core::CullMode::Back: return "GL_BACK"; default: return "GL_FRONT_AND_BACK"; }
-}
-const char* polyName(core::PolygonMode m) { return m == core::PolygonMode::Fill ? "GL_FILL" : m == core::PolygonMode::Line ? "GL_LINE" : "GL_POINT"; }
-int blendIdx(core::BlendFactor f) { return int(f); }
-
-// The draw as the Frame gives it to both backends, in GL's terms.
-Json drawState(const core::Draw& d) {
-    const core::RenderState& s = d.state;
-    Json j{{"node", d.name}, {"mesh", d.mesh ? d.mesh->name : ""}, {"mode", d.mesh ? core::primName(d.mesh->mode) : ""},
-           {"vertices", d.mesh ? d.mesh->vertexCount() : 0}, {"submission", core::submissionName(d.submission)},
-           {"depthTest", s.depthTest}, {"depthFunc", core::compareFuncName(s.depthFunc)}, {"depthMask", s.depthMask}, {"cull", cullName(s.cull)},
-           {"frontFace", s.frontFace == core::FrontFace::CCW ? "GL_CCW" : "GL_CW"}, {"shadeModel", s.shadeModel == core::ShadeModel::Smooth ? "GL_SMOOTH" : "GL_FLAT"},
-           {"lighting", s.lighting}, {"normalize", s.normalize}, {"rescaleNormal", s.rescaleNormal}, {"blend", s.blend},
-           {"blendFunc", Json{blendIdx(s.blendSrc), blendIdx(s.blendDst)}}, {"alphaTest", s.alphaTest}, {"alphaFunc", core::compareFuncName(s.alphaFunc)},
-           {"alphaRef", s.alphaRef}, {"pointSize", s.pointSize}, {"lineWidth", s.lineWidth}, {"polygonMode", Json{polyName(s.polygonFront), polyName(s.polygonBack)}},
-           {"polygonOffset", Json{s.polygonOffsetFill, s.polygonOffsetLine, s.polygonOffsetPoint, s.polygonOffsetFactor, s.polygonOffsetUnits}},
-           {"color", vec(s.color)}, {"frontDiffuse", vec(d.front.diffuse)}, {"frontAmbient", vec(d.front.ambient)}, {"frontSpecular", vec(d.front.specular)},
-           {"frontEmission", vec(d.front.emission)}, {"shininess", d.front.shininess}, {"texture", d.texture ? d.texture->name : ""}, {"chainLevels", d.chain.size()}};
-    return j;
-}
-
-struct Rendered {
-    core::Image gl, vk;
-    core::Status status;
-    std::string side;
-};
-
-Rendered renderBoth(const core::Frame& f, backend_gl::GlBackend& gl, backend_vk::VkBackend& vk) {
-    Rendered r;
-    r.status = gl.render(f, r.gl);
-    if (!r.status) { r.side = "GL"; return r; }
-    r.status = vk.render(f, r.vk);
-    if (!r.status) r.side = "Vulkan";
-    return r;
-}
-
-// The calls of `with` that are not in its common prefix and suffix with `without`: what one more
-// draw added to a frame's call sequence (at most 300 lines).
-std::vector<std::string> addedCalls(const core::Trace& without, const core::Trace& with) {
-    const std::vector<std::string> a = without.lines();
-    const std::vector<std::string> b = with.lines();
-    std::size_t p = 0;
-    while (p < a.size() && p < b.size() && a[p] == b[p]) p++;
-    std::size_t s = 0;
-    while (s < a.size() - p && s < b.size() - p && a[a.size() - 1 - s] == b[b.size() - 1 - s]) s++;
-    std::vector<std::string> out(b.begin() + long(p), b.end() - long(s));
-    if (out.size() > 300) { out.resize(300); out.push_back("… (more calls)"); }
-    return out;
-}
-
-// The first draw after which the buffers are beyond tolerance, rendering prefixes of the draws;
-// then that draw's state and the calls each backend made for it (traced: the frame with the
-// draws before it, and with it).
-Json bisect(const core::Frame& frame, const core::Tolerance& tol, backend_gl::GlBackend& gl, backend_vk::VkBackend& vk) {
-    for (std::size_t k = 1; k <= frame.draws.size(); k++) {
-        core::Frame f = frame;
-        f.draws.resize(k);
-        Rendered r = renderBoth(f, gl, vk);
-        if (!r.status) return Json{{"error", r.side + ": " + r.status.message()}};
-        const core::Comparison cmp = core::compare(r.gl, r.vk, tol);
-        if (cmp.pass()) continue;
-        const core::Draw& d = frame.draws[k - 1];
-        Json worst;
-        Json images{{"gl", base64(core::encodeColorPng(r.gl))}, {"vk", base64(core::encodeColorPng(r.vk))}, {"diff", base64(core::encodeDiffPng(r.gl, r.vk))}};
-        if (auto dd = depthDiffPng(r.gl, r.vk, worst); !dd.empty()) images["depth-diff"] = base64(dd);
-        core::Frame before = frame;
-        before.draws.resize(k - 1);
-        core::Trace gl0, vk0, gl1, vk1;
-        gl.setTrace(&gl0); vk.setTrace(&vk0);
-        Rendered r0 = renderBoth(before, gl, vk);
-        gl.setTrace(&gl1); vk.setTrace(&vk1);
-        Rendered r1 = renderBoth(f, gl, vk);
-        gl.setTrace(nullptr); vk.setTrace(nullptr);
-        Json out{{"draw", int(k - 1)}, {"draws", frame.draws.size()}, {"name", d.name}, {"state", drawState(d)},
-                 {"colorPixelsFailing", cmp.colorPixelsFailing}, {"depthPixelsFailing", cmp.depthPixelsFailing},
-                 {"maxChannelDiff", Json{cmp.maxChannelDiff[0], cmp.maxChannelDiff[1], cmp.maxChannelDiff[2], cmp.maxChannelDiff[3]}},
-                 {"maxDepthDiff", cmp.maxDepthDiff}, {"worstDepth", worst}, {"images", images}};
-        if (r0.status && r1.status) { out["glCalls"] = addedCalls(gl0, gl1); out["vkCalls"] = addedCalls(vk0, vk1); }
-        return out;
-    }
-    return Json{{"note", "every prefix of the draws is within tolerance"}};
 }
 
 struct Outcome {
@@ -321,15 +198,15 @@ Outcome runCase(const core::io::Case& c, const std::vector<core::io::Expectation
     r.images["mask"] = base64(core::encodeErrorMaskPng(gi, vi, tol));
     r.images["gl-depth"] = base64(core::encodeDepthPng(gi));
     r.images["vk-depth"] = base64(core::encodeDepthPng(vi));
-    if (auto dd = depthDiffPng(gi, vi, r.worstDepth); !dd.empty()) r.images["depth-diff"] = base64(dd);
+    if (auto dd = depthDiffPng(gi, vi, r.worstDepth, &r.depthSteps); !dd.empty()) r.images["depth-diff"] = base64(dd);
     return out;
 }
 
-Json environmentOf(const backend_gl::GlBackend& gl, const backend_vk::VkBackend& vk) {
+Json environmentOf(const backend_gl::GlBackend& gl, const backend_vk::VkBackend& vk, bool textbookShader) {
     auto env = [](const char* k) { const char* v = std::getenv(k); return std::string(v ? v : "(unset)"); };
     const core::DeviceInfo g = gl.device(), v = vk.device();
     return Json{{"gl", {{"driver", g.driver}, {"renderer", g.renderer}, {"api", g.api}}},
-                {"vk", {{"driver", v.driver}, {"renderer", v.renderer}, {"api", v.api}}},
+                {"vk", {{"driver", v.driver}, {"renderer", v.renderer}, {"api", v.api}, {"shader", textbookShader ? "textbook" : "exact"}}},
                 {"LP_NUM_THREADS", env("LP_NUM_THREADS")}, {"GALLIUM_DRIVER", env("GALLIUM_DRIVER")},
                 {"MESA_LOADER_DRIVER_OVERRIDE", env("MESA_LOADER_DRIVER_OVERRIDE")}, {"cpus", long(::sysconf(_SC_NPROCESSORS_ONLN))}};
 }
@@ -355,7 +232,7 @@ int runWorker(const WorkerOptions& o) {
     opt.validation = true;
     opt.textbookShader = o.textbookShader;
     if (core::Status s = backend_vk::createVkBackend(opt, vk); !s) { sendLine({{"type", "fatal"}, {"message", "Vulkan: " + s.message()}}); return kFailure; }
-    sendLine({{"type", "hello"}, {"environment", environmentOf(*gl, *vk)}});
+    sendLine({{"type", "hello"}, {"environment", environmentOf(*gl, *vk, o.textbookShader)}});
     for (std::string line; std::getline(std::cin, line);) {
         int attempt = 0, used = 0;
         if (std::sscanf(line.c_str(), "RUN %d %n", &attempt, &used) != 1 || used == 0) { sendLine({{"type", "fatal"}, {"message", "worker: bad request '" + line + "'"}}); return kFailure; }

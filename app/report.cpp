@@ -90,7 +90,7 @@ Json toJson(const CaseResult& r) {
                 {"colorPixelsDiffering", r.colorPixelsDiffering}, {"colorPixelsFailing", r.colorPixelsFailing},
                 {"maxDepthDiff", r.maxDepthDiff}, {"depthPixelsDiffering", r.depthPixelsDiffering}, {"depthPixelsFailing", r.depthPixelsFailing},
                 {"probeFailures", r.probeFailures}, {"glMs", r.glMs}, {"vkMs", r.vkMs}, {"wallMs", r.wallMs}, {"attempts", r.attempts},
-                {"probes", r.probes}, {"worstDepth", r.worstDepth}, {"bisect", r.bisect}, {"caseJson", r.caseJson}, {"images", r.images}};
+                {"probes", r.probes}, {"worstDepth", r.worstDepth}, {"depthSteps", r.depthSteps}, {"bisect", r.bisect}, {"caseJson", r.caseJson}, {"images", r.images}};
 }
 
 core::Status fromJson(const Json& j, const std::string& file, CaseResult& r) {
@@ -125,6 +125,7 @@ core::Status fromJson(const Json& j, const std::string& file, CaseResult& r) {
         r.probes = j.value("probes", Json::array());
         r.worstDepth = j.value("worstDepth", Json::array());
         r.bisect = j.value("bisect", Json());
+        r.depthSteps = j.value("depthSteps", Json());
         r.caseJson = j.value("caseJson", "");
         r.images = j.value("images", std::map<std::string, std::string>{});
     } catch (const std::exception& e) {

@@ -41,6 +41,7 @@ struct CaseResult {
     nlohmann::json attempts = nlohmann::json::array();    // [{outcome: pass|fail|crash|timeout, ms, message}]
     nlohmann::json probes = nlohmann::json::array();      // every probe, passing ones too, with expected and measured values
     nlohmann::json worstDepth = nlohmann::json::array();  // [{x, y, gl, vk, diff}] raw D24 values at the worst pixels
+    nlohmann::json depthSteps;                             // null, or how the depths differ in D24 steps (bisect.h depthDiffPng; a = GL)
     nlohmann::json bisect;                                 // null, or the first draw whose buffers differ (--bisect)
     std::string caseJson;                                  // the case file's text
     std::map<std::string, std::string> images;  // gl, vk, diff, mask, gl-depth, vk-depth, depth-diff

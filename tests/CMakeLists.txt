@@ -73,6 +73,9 @@ set_tests_properties(conform PROPERTIES ENVIRONMENT "${_env}")
 # deploy/: the Kubernetes Job, the GitHub workflow and the scripts they run, run here as N shards and merged.
 add_test(NAME deploy COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_deploy.py $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/deploy ${PROJECT_SOURCE_DIR})
 set_tests_properties(deploy PROPERTIES ENVIRONMENT "${_env}")
+# `lockstep render --bisect`: the first divergent draw of a frame that disagrees, nothing for one that agrees.
+add_test(NAME render_bisect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_render_bisect.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/render-bisect)
+set_tests_properties(render_bisect PROPERTIES ENVIRONMENT "${_env}")
 # The malformed-input corpus (tests/malformed/generate.py): each input's exact exit code and stderr.
 add_test(NAME malformed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/malformed)
 set_tests_properties(malformed PROPERTIES ENVIRONMENT "${_env}")
