@@ -13,7 +13,7 @@ using Json = nlohmann::json;
 
 namespace {
 
-const std::set<std::string> kMatchKeys = {"gl-driver", "mesa", "LP_NUM_THREADS", "renderer"};
+const std::set<std::string> kMatchKeys = {"gl-driver", "mesa", "LP_NUM_THREADS", "renderer", "vk-shader"};
 const std::set<std::string> kEntryStatuses = {"Fail", "Crash", "Timeout", "Flake", "Skip"};
 
 std::string outcomeStatus(const std::string& outcome) {
@@ -26,7 +26,7 @@ std::string outcomeStatus(const std::string& outcome) {
 }  // namespace
 
 Json Configuration::toJson() const {
-    return Json{{"gl-driver", glDriver}, {"mesa", mesa}, {"LP_NUM_THREADS", threads}, {"renderer", renderer}};
+    return Json{{"gl-driver", glDriver}, {"mesa", mesa}, {"LP_NUM_THREADS", threads}, {"renderer", renderer}, {"vk-shader", vkShader}};
 }
 
 std::string mesaVersionOf(const std::string& api) {
@@ -41,6 +41,7 @@ Configuration configurationOf(const Json& env, const std::string& glDriver) {
     const Json gl = env.value("gl", Json::object());
     c.mesa = mesaVersionOf(gl.value("api", ""));
     c.renderer = gl.value("renderer", "");
+    c.vkShader = env.value("vk", Json::object()).value("shader", "exact");
     c.threads = env.value("LP_NUM_THREADS", "(unset)");
     if (c.threads == "(unset)") c.threads = "unset";
     return c;
@@ -68,7 +69,7 @@ core::Status loadBaseline(const std::string& path, Baseline& out) {
         if (cj.contains("match")) {
             if (!cj["match"].is_object()) return bad(where + ".match", "expected an object");
             for (auto it = cj["match"].begin(); it != cj["match"].end(); ++it) {
-                if (!kMatchKeys.count(it.key())) return bad(where + ".match." + it.key(), "unknown key (expected gl-driver, mesa, LP_NUM_THREADS, renderer)");
+                if (!kMatchKeys.count(it.key())) return bad(where + ".match." + it.key(), "unknown key (expected gl-driver, mesa, LP_NUM_THREADS, renderer, vk-shader)");
                 if (!it.value().is_string()) return bad(where + ".match." + it.key(), "expected a string");
             }
             s.match = cj["match"];
@@ -100,6 +101,7 @@ bool matches(const Json& match, const Configuration& c) {
         if (it.key() == "mesa" && v != c.mesa) return false;
         if (it.key() == "LP_NUM_THREADS" && v != c.threads) return false;
         if (it.key() == "renderer" && c.renderer.find(v) == std::string::npos) return false;
+        if (it.key() == "vk-shader" && v != c.vkShader) return false;
     }
     return true;
 }

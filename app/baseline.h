@@ -3,7 +3,7 @@
 // A baseline file (docs/conformance.md):
 //   {"lockstep-baseline": 1,
 //    "configurations": [
-//      {"match": {"gl-driver": "osmesa", "mesa": "22.3.6", "LP_NUM_THREADS": "2", "renderer": "llvmpipe"},
+//      {"match": {"gl-driver": "osmesa", "mesa": "22.3.6", "LP_NUM_THREADS": "2", "renderer": "llvmpipe", "vk-shader": "exact"},
 //       "expected": [{"case": "lighting/x", "status": "Fail", "why": "..."}]}]}
 // A configuration applies to a run when every key of its "match" equals the run's value
 // ("renderer" is a substring of the GL renderer string; a key left out matches anything). Entries
@@ -23,9 +23,10 @@ namespace lockstep::app {
 
 struct Configuration {
     std::string glDriver, mesa, threads, renderer;  // threads: LP_NUM_THREADS or "unset"
+    std::string vkShader = "exact";                 // the Lockstep-VK variant: exact or textbook (--shader)
     nlohmann::json toJson() const;                  // the "match" object that names exactly this configuration
 };
-// From a worker's environment block (see conform_pool.h) and the GL driver option.
+// From a worker's environment block (see conform_pool.h; vk.shader names the variant) and the GL driver option.
 Configuration configurationOf(const nlohmann::json& environment, const std::string& glDriver);
 std::string mesaVersionOf(const std::string& glApiString);  // "OpenGL 2.1 Mesa 22.3.6" -> "22.3.6"
 

@@ -1,6 +1,7 @@
 // app/cmd_conform.cpp — `lockstep conform`, `lockstep lint`, `lockstep report` (docs/conformance.md).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -50,6 +51,7 @@ struct ConformArgs {
     std::string expectations;   // default: <first dir>/expectations.json if present
     std::string baseline, updateBaseline;
     std::string shard;          // I/N, gitlab, k8s, auto
+    std::vector<std::string> shardTimings;  // earlier results.json (or timings files): shards balanced by time
     int shardTotal = 0;
     std::string saveGl;         // folder: GL colour PNG + raw float depth per case (for `lockstep agreement`)
     std::string expectRenderer, expectMesa;  // renderer check (the suite passes these)
@@ -339,11 +341,31 @@ int runConform(ConformArgs a) {
         if (ec) return usage("conform", "--save-gl '" + a.saveGl + "': cannot create folder");
     }
 
-    // Every file is read (so that duplicate names are found across shards); this shard takes k mod N.
+    // Every file is read (so that duplicate names are found across shards); this shard takes its
+    // part of the partition: k mod N, or balanced by the timings of an earlier run.
     const std::vector<Planned> all = plan(files);
+    std::map<std::string, double> timings;
+    for (const std::string& t : a.shardTimings)
+        if (!loadTimings(t, timings, err)) return usage("conform", "--shard-timings: " + err);
+    std::vector<std::string> allNames;
+    std::size_t timed = 0;
+    for (const Planned& p : all) { allNames.push_back(p.name); timed += timings.count(p.name); }
+    std::vector<double> load;
+    const std::vector<int> partition = partitionCases(allNames, timings, shard.count, &load);
     std::vector<Planned> mine;
     for (std::size_t k = 0; k < all.size(); k++)
-        if (int(k % std::size_t(shard.count)) == shard.index) mine.push_back(all[k]);
+        if (partition[k] == shard.index) mine.push_back(all[k]);
+    const std::string partitionText = timed ? "balanced by the timings of " + joined(a.shardTimings) + " (" + std::to_string(timed) + " of " +
+                                                  std::to_string(all.size()) + " cases timed, the others count as the median)"
+                                            : a.shardTimings.empty() ? "interleaved (case k in shard k mod N)"
+                                                                     : "interleaved: none of the cases is in " + joined(a.shardTimings);
+    if (timed && !a.quiet) {  // what the partition expects each shard to take
+        std::string loads;
+        for (double l : load) loads += (loads.empty() ? "" : ", ") + std::to_string(long(std::lround(l)));
+        std::fprintf(stderr, "lockstep conform: shards by timings (ms): %s; this is shard %d\n", loads.c_str(), shard.index);
+    }
+    if (!a.shardTimings.empty() && !timed)
+        std::fprintf(stderr, "lockstep conform: --shard-timings: none of the %zu selected cases has a time in %s; shards are interleaved\n", all.size(), joined(a.shardTimings).c_str());
     if (mine.empty())
         std::fprintf(stderr, "lockstep conform: shard %d of %d has no cases (the selection has %zu): nothing to run\n", shard.index, shard.count, all.size());
     if (a.list) {
@@ -420,7 +442,8 @@ int runConform(ConformArgs a) {
                                   {"durationMs", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()},
                                   {"jobs", a.jobs}, {"retries", a.retries}, {"timeoutSeconds", a.timeout}};
     res.environment["machine"] = machine();
-    if (shard.count > 1 || !a.shard.empty()) res.environment["shard"] = Json{{"index", shard.index}, {"count", shard.count}, {"source", shard.source}};
+    if (shard.count > 1 || !a.shard.empty())
+        res.environment["shard"] = Json{{"index", shard.index}, {"count", shard.count}, {"source", shard.source}, {"partition", partitionText}};
     res.environment["expectations"] = a.expectations;
     if (!a.baseline.empty()) res.environment["baseline"] = a.baseline;
     if (haveConfig) res.environment["configuration"] = config.toJson();
@@ -461,7 +484,9 @@ void addConform(CLI::App& app, int& result) {
     cmd->add_option("--retries", a->retries, "re-run a failing case up to N times: failed then passed is a Flake")->capture_default_str();
     cmd->add_option("--timeout", a->timeout, "seconds per case attempt; a case that overruns is a Timeout")->capture_default_str();
     cmd->add_option("--jobs", a->jobs, "worker processes")->capture_default_str();
-    cmd->add_option("--shard", a->shard, "I/N (0-based), gitlab (CI_NODE_INDEX/CI_NODE_TOTAL), k8s (JOB_COMPLETION_INDEX) or auto: case k runs in shard k mod N");
+    cmd->add_option("--shard", a->shard, "I/N (0-based), gitlab (CI_NODE_INDEX/CI_NODE_TOTAL), k8s (JOB_COMPLETION_INDEX) or auto: case k runs in shard k mod N (or see --shard-timings)");
+    cmd->add_option("--shard-timings", a->shardTimings, "an earlier results.json (repeatable; or {\"lockstep-timings\": 1, \"ms\": {...}}): shards of equal time, longest case first into the least-loaded shard")
+        ->allow_extra_args(false);
     cmd->add_option("--shard-total", a->shardTotal, "the number of shards for --shard k8s (else LOCKSTEP_SHARD_TOTAL)");
     cmd->add_flag("--list", a->list, "print the cases this shard would run, and run nothing");
     cmd->add_option("--shader", a->shader, "the Vulkan vertex stage: exact (Mesa's program, op for op) or textbook (the GL 2.1 equations written plainly; for the lesson, not exact)")

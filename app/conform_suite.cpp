@@ -20,7 +20,7 @@ namespace {
 using Json = nlohmann::json;
 
 struct Run {
-    std::string name, prefix, glDriver = "osmesa", baseline, expectRenderer, expectMesa;
+    std::string name, prefix, glDriver = "osmesa", vkShader = "exact", baseline, expectRenderer, expectMesa;
     std::vector<std::string> cases;
     Json env = Json::object();
     int jobs = 1, retries = 1;
@@ -67,7 +67,7 @@ int runSuite(const SuiteOptions& o) {
     const std::string f = o.file;
     if (!j.is_object()) return bad(f + ": expected an object {\"lockstep-suite\": 1, \"runs\": [...]}");
     static const std::set<std::string> top = {"lockstep-suite", "cases", "jobs", "retries", "timeout", "runs"};
-    static const std::set<std::string> runKeys = {"name", "prefix", "gl-driver", "env", "baseline", "expect", "cases", "jobs", "retries", "timeout"};
+    static const std::set<std::string> runKeys = {"name", "prefix", "gl-driver", "vk-shader", "env", "baseline", "expect", "cases", "jobs", "retries", "timeout"};
     for (auto it = j.begin(); it != j.end(); ++it)
         if (!top.count(it.key())) return bad(f + ": " + it.key() + ": unknown key (expected lockstep-suite, cases, jobs, retries, timeout, runs)");
     if (j.value("lockstep-suite", Json()) != 1) return bad(f + ": lockstep-suite: missing or not 1 (the format version)");
@@ -96,7 +96,7 @@ int runSuite(const SuiteOptions& o) {
             const std::string w = "runs[" + std::to_string(i) + "]";
             if (!rj.is_object()) throw std::runtime_error(w + ": expected an object");
             for (auto it = rj.begin(); it != rj.end(); ++it)
-                if (!runKeys.count(it.key())) throw std::runtime_error(w + "." + it.key() + ": unknown key (expected name, prefix, gl-driver, env, baseline, expect, cases, jobs, retries, timeout)");
+                if (!runKeys.count(it.key())) throw std::runtime_error(w + "." + it.key() + ": unknown key (expected name, prefix, gl-driver, vk-shader, env, baseline, expect, cases, jobs, retries, timeout)");
             Run r = defaults;
             if (!rj.contains("name") || !rj["name"].is_string() || !std::regex_match(rj["name"].get<std::string>(), word))
                 throw std::runtime_error(w + ".name: missing or not a word of letters, digits, '.', '_', '-'");
@@ -106,6 +106,11 @@ int runSuite(const SuiteOptions& o) {
             if (!std::regex_match(r.prefix, word)) throw std::runtime_error(w + ".prefix: not a word of letters, digits, '.', '_', '-'");
             if (!prefixes.insert(r.prefix).second) throw std::runtime_error(w + ".prefix: '" + r.prefix + "' is used by another run");
             if (rj.contains("gl-driver")) { if (!rj["gl-driver"].is_string()) throw std::runtime_error(w + ".gl-driver: expected a string"); r.glDriver = rj["gl-driver"]; }
+            if (rj.contains("vk-shader")) {
+                if (!rj["vk-shader"].is_string() || (rj["vk-shader"] != "exact" && rj["vk-shader"] != "textbook"))
+                    throw std::runtime_error(w + ".vk-shader: expected \"exact\" (Mesa's program, op for op) or \"textbook\" (the GL 2.1 equations written plainly)");
+                r.vkShader = rj["vk-shader"];
+            }
             if (rj.contains("baseline")) { if (!rj["baseline"].is_string()) throw std::runtime_error(w + ".baseline: expected a string"); r.baseline = relTo(dir, rj["baseline"]); }
             if (rj.contains("env")) {
                 if (!rj["env"].is_object()) throw std::runtime_error(w + ".env: expected an object of NAME: \"value\" (or null to unset)");
@@ -143,15 +148,16 @@ int runSuite(const SuiteOptions& o) {
         const std::string out = o.out + "/" + r.prefix;
         std::vector<std::string> argv = {"/proc/self/exe", "conform", "--gl-driver", r.glDriver, "--report", out, "--jobs", std::to_string(r.jobs),
                                          "--retries", std::to_string(r.retries), "--timeout", std::to_string(r.timeout), "--quiet"};
+        if (r.vkShader != "exact") { argv.push_back("--shader"); argv.push_back(r.vkShader); }
         if (!r.baseline.empty()) { argv.push_back("--baseline"); argv.push_back(r.baseline); }
         if (!r.expectRenderer.empty()) { argv.push_back("--expect-renderer"); argv.push_back(r.expectRenderer); }
         if (!r.expectMesa.empty()) { argv.push_back("--expect-mesa"); argv.push_back(r.expectMesa); }
         if (!o.shard.empty()) { argv.push_back("--shard"); argv.push_back(o.shard); }
         if (o.shardTotal) { argv.push_back("--shard-total"); argv.push_back(std::to_string(o.shardTotal)); }
         for (const auto& c : r.cases) argv.push_back(c);
-        if (!o.quiet) std::fprintf(stderr, "suite: run %s (GL %s, env %s) -> %s\n", r.name.c_str(), r.glDriver.c_str(), r.env.dump().c_str(), out.c_str());
+        if (!o.quiet) std::fprintf(stderr, "suite: run %s (GL %s, Vulkan %s shader, env %s) -> %s\n", r.name.c_str(), r.glDriver.c_str(), r.vkShader.c_str(), r.env.dump().c_str(), out.c_str());
         const int code = runChild(argv, r.env);
-        Json line{{"name", r.name}, {"prefix", r.prefix}, {"exit", code}, {"report", out + "/index.html"}};
+        Json line{{"name", r.name}, {"prefix", r.prefix}, {"gl-driver", r.glDriver}, {"vk-shader", r.vkShader}, {"exit", code}, {"report", out + "/index.html"}};
         Results res;
         if ((code == kOk || code == kMismatch) && readResultsJson(out + "/results.json", res)) {
             Json counts = Json::object();

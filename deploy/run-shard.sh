@@ -17,8 +17,16 @@ elif [ -n "${CI_NODE_INDEX:-}" ]; then tag=$((CI_NODE_INDEX - 1))
 else tag=${shard%%/*}
 fi
 mkdir -p "$out"
+# LOCKSTEP_TIMINGS: an earlier results.json (e.g. the last merged report's); shards then take equal
+# time (longest case first into the least-loaded shard). Absent on a first run: interleaved.
+timings=()
+if [ -n "${LOCKSTEP_TIMINGS:-}" ]; then
+  if [ -f "$LOCKSTEP_TIMINGS" ]; then timings=(--shard-timings "$LOCKSTEP_TIMINGS")
+  else echo "run-shard: LOCKSTEP_TIMINGS=$LOCKSTEP_TIMINGS does not exist; shards are interleaved" >&2
+  fi
+fi
 # shellcheck disable=SC2086  # LOCKSTEP_ARGS and LOCKSTEP_CASES are word lists
-"$bin" conform --shard "$shard" --jobs "${LOCKSTEP_JOBS:-2}" --retries "${LOCKSTEP_RETRIES:-1}" --quiet \
+"$bin" conform --shard "$shard" --jobs "${LOCKSTEP_JOBS:-2}" --retries "${LOCKSTEP_RETRIES:-1}" --quiet "${timings[@]}" \
   --report "$out/shard-$tag" ${LOCKSTEP_ARGS:-} $cases
 code=$?
 [ "$code" -eq 1 ] && code=0

@@ -173,6 +173,43 @@ CI_NODE_INDEX=0 CI_NODE_TOTAL=3 "$bin" conform --list --shard gitlab "$cases" >"
 JOB_COMPLETION_INDEX=0 "$bin" conform --list --shard k8s "$cases" >"$out/k0.log" 2>&1; [ $? -eq 2 ] && grep -q -- "--shard-total N or LOCKSTEP_SHARD_TOTAL" "$out/k0.log" && ok shard_k8s_total || bad shard_k8s_total "$out/k0.log"
 check shard_bad 2 "expected I/N" -- conform --shard 3/3 "$cases"
 
+# --- shards balanced by timings: a partition, deterministic, the CI conventions agree, more even than interleaving ---
+# Skewed timings: every 4th case (in sorted order) is slow, so interleaving into 4 shards gives shard 0 all of them.
+python3 - "$out/all.txt" "$out/timings.json" <<'PY'
+import json, sys
+names = [l.split("\t")[0] for l in open(sys.argv[1]) if l.strip()]
+json.dump({"lockstep-timings": 1, "ms": {n: (900.0 if k % 4 == 0 else 20.0 + k % 7) for k, n in enumerate(names)}}, open(sys.argv[2], "w"))
+PY
+for i in 0 1 2 3; do
+  "$bin" conform --list --shard $i/4 --shard-timings "$out/timings.json" "$src/tests/cases" >"$out/timed-$i.txt" 2>"$out/timed-$i.err"
+  "$bin" conform --list --shard $i/4 --shard-timings "$out/timings.json" "$src/tests/cases" >"$out/timed-again-$i.txt" 2>/dev/null
+  CI_NODE_INDEX=$((i+1)) CI_NODE_TOTAL=4 "$bin" conform --list --shard gitlab --shard-timings "$out/timings.json" "$src/tests/cases" >"$out/timed-gitlab-$i.txt" 2>/dev/null
+  JOB_COMPLETION_INDEX=$i "$bin" conform --list --shard k8s --shard-total 4 --shard-timings "$out/timings.json" "$src/tests/cases" >"$out/timed-k8s-$i.txt" 2>/dev/null
+  "$bin" conform --list --shard $i/4 "$src/tests/cases" >"$out/interleaved-$i.txt" 2>/dev/null
+  if cmp -s "$out/timed-$i.txt" "$out/timed-again-$i.txt" && cmp -s "$out/timed-$i.txt" "$out/timed-gitlab-$i.txt" && cmp -s "$out/timed-$i.txt" "$out/timed-k8s-$i.txt" && [ -s "$out/timed-$i.txt" ]; then
+    ok "shard_timings_conventions_$i"; else bad "shard_timings_conventions_$i" "$out/timed-$i.err"; fi
+done
+if python3 - "$out/timings.json" "$out/timed" "$out/interleaved" >"$out/shard_timings_balanced.py.log" 2>&1 <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))["ms"]
+def shards(prefix):
+    return [[l.split("\t")[0] for l in open("%s-%d.txt" % (prefix, i)) if l.strip()] for i in range(4)]
+timed, inter = shards(sys.argv[2]), shards(sys.argv[3])
+every = sorted(n for s in timed for n in s)
+assert every == sorted(t) and len(every) == len(set(every)), "not a partition"   # each case exactly once
+load = lambda parts: [sum(t[n] for n in s) for s in parts]
+lt, li = load(timed), load(inter)
+print("timed", lt, "interleaved", li)
+assert max(lt) < 0.8 * max(li), (lt, li)
+assert max(lt) - min(lt) <= max(t.values()), lt                                  # within one case of each other
+PY
+then ok shard_timings_balanced; else bad shard_timings_balanced "$out/shard_timings_balanced.py.log"; fi
+grep -q "shards by timings (ms): " "$out/timed-0.err" && ok shard_timings_loads_printed || bad shard_timings_loads_printed "$out/timed-0.err"
+echo '{"lockstep-timings": 1, "ms": {"buffers/cull_back": "slow"}}' > "$out/bad-timings.json"
+check shard_timings_bad 2 "bad-timings.json: ms.buffers/cull_back: expected a number of milliseconds" -- conform --list --shard 0/2 --shard-timings "$out/bad-timings.json" "$cases"
+echo '{"lockstep-timings": 1, "ms": {"other/case": 5}}' > "$out/unrelated-timings.json"
+check shard_timings_unrelated 0 "none of the 4 selected cases has a time" -- conform --list --shard 0/2 --shard-timings "$out/unrelated-timings.json" "$cases"
+
 # --- the report: run block, anchors, probes (passing ones too), depth differences, first divergent draw ---
 # softpipe's depth differs from lavapipe's by one D24 step on cull_front's second quad: a real difference to look at.
 one=$out/one; mkdir -p "$one/buffers"; cp "$src/tests/cases/buffers/cull_front.json" "$src/tests/cases/buffers/clear_yellow.json" "$one/buffers/"
@@ -196,7 +233,10 @@ html=$out/one-report/index.html
 grep -q 'id="case-buffers/cull_front"' "$html" && grep -q 'href="#case-buffers/cull_front"' "$html" && grep -q "first divergent draw: draw 1" "$html" &&
   grep -q "worst depth pixels" "$html" && grep -q "<th>commit</th>" "$html" && grep -q "case file</summary>" "$html" && ok report_html || bad report_html
 check sharded_env 0 "" -- conform --shard 0/2 --results "$out/shard0.json" "$one"
-py sharded_env_block 'assert r[0]["environment"]["shard"] == {"index": 0, "count": 2, "source": "--shard 0/2"}' "$out/shard0.json"
+check sharded_timed_env 0 "" -- conform --shard 1/2 --shard-timings "$out/statuses.json" --results "$out/shard1-timed.json" "$one"
+py sharded_env_block 'assert r[0]["environment"]["shard"] == {"index": 0, "count": 2, "source": "--shard 0/2", "partition": "interleaved (case k in shard k mod N)"}, r[0]["environment"]["shard"]
+p = r[1]["environment"]["shard"]["partition"]
+assert p.startswith("balanced by the timings of ") and "statuses.json (2 of 2 cases timed" in p, p' "$out/shard0.json" "$out/shard1-timed.json"
 check merge_missing_shard 1 "incomplete: shards 1 of 2 \(0-based\) are missing" -- report --merge "$out/shard0.json" --out "$out/merged-missing"
 # History: what changed since the last run.
 check history 1 "report:" -- report --merge "$out/statuses.json" --history "$out/statuses2.json" --out "$out/history-report"
@@ -228,6 +268,31 @@ assert s["environment"]["baseline"].endswith("softpipe-baseline.json")
 assert [x["exit"] for x in summary["runs"]] == [0, 0, 0, 3], summary' "$out/suite-out/llvmpipe-t1/results.json" "$out/suite-out/llvmpipe-t2/results.json" "$out/suite-out/sp/results.json" "$out/suite-out/suite.json"
 echo '{"lockstep-suite": 1, "runs": [{"name": "a b", "cases": ["x"]}]}' > "$out/bad-suite.json"
 check suite_bad_name 2 "bad-suite.json: runs\[0\].name: missing or not a word" -- conform --suite "$out/bad-suite.json"
+# Lockstep-VK variants: the same GL driver against the exact and the textbook shader, each with its own baseline and prefix.
+vkc=$out/vk-variants/lighting; mkdir -p "$vkc"; cp "$src/tests/cases/lighting/spot_exponent_0.json" "$src/tests/cases/lighting/spot_cutoff_30.json" "$vkc/"
+cat > "$out/vk-variants/textbook-baseline.json" <<'JSON'
+{"lockstep-baseline": 1, "configurations": [{"match": {"gl-driver": "osmesa", "vk-shader": "textbook"},
+  "expected": [{"case": "lighting/spot_exponent_0", "status": "Fail", "why": "a vertex on the spot cone's edge rounds inside the cone in the textbook shader"}]},
+  {"match": {"vk-shader": "exact"}, "expected": [{"case": "lighting/spot_cutoff_30", "status": "Skip", "why": "applies to the exact run only"}]}]}
+JSON
+cat > "$out/vk-variants/suite.json" <<'JSON'
+{"lockstep-suite": 1, "cases": ["lighting"], "retries": 0,
+ "runs": [
+  {"name": "vk-exact", "gl-driver": "osmesa", "baseline": "textbook-baseline.json", "prefix": "exact", "expect": {"renderer": "llvmpipe"}},
+  {"name": "vk-textbook", "gl-driver": "osmesa", "vk-shader": "textbook", "baseline": "textbook-baseline.json", "prefix": "textbook", "expect": {"renderer": "llvmpipe"}}]}
+JSON
+check suite_vk_variants 0 "vk-textbook +0 +ExpectedFail 1  Pass 1" -- conform --suite "$out/vk-variants/suite.json" --suite-out "$out/vk-variants/out"
+py suite_vk_variant_results 'e, t, summary = r
+assert {c["name"]: c["status"] for c in e["cases"]} == {"lighting/spot_exponent_0": "Pass", "lighting/spot_cutoff_30": "Skip"}, [(c["name"], c["status"]) for c in e["cases"]]
+assert {c["name"]: c["status"] for c in t["cases"]} == {"lighting/spot_exponent_0": "ExpectedFail", "lighting/spot_cutoff_30": "Pass"}, [(c["name"], c["status"]) for c in t["cases"]]
+assert e["environment"]["vk"]["shader"] == "exact" and t["environment"]["vk"]["shader"] == "textbook"
+assert t["environment"]["configuration"]["vk-shader"] == "textbook" and e["environment"]["configuration"]["vk-shader"] == "exact"
+sp = {c["name"]: c for c in t["cases"]}["lighting/spot_exponent_0"]
+assert sp["maxChannelDiff"][0] > 100 and "spot cone" in sp["message"], sp["message"]
+assert [(x["name"], x["vk-shader"]) for x in summary["runs"]] == [("vk-exact", "exact"), ("vk-textbook", "textbook")], summary' \
+  "$out/vk-variants/out/exact/results.json" "$out/vk-variants/out/textbook/results.json" "$out/vk-variants/out/suite.json"
+echo '{"lockstep-suite": 1, "runs": [{"name": "a", "vk-shader": "fast", "cases": ["x"]}]}' > "$out/bad-vk-suite.json"
+check suite_bad_vk_shader 2 'bad-vk-suite.json: runs\[0\].vk-shader: expected "exact"' -- conform --suite "$out/bad-vk-suite.json"
 
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -1,6 +1,8 @@
 // tests/test_conform_unit.cpp — the conformance runner's pure parts: status classification and
 // retries, baseline matching and validation, shard conventions, JSON input errors.
+#include <algorithm>
 #include <cstdio>
+#include <numeric>
 #include <fstream>
 #include <map>
 
@@ -58,6 +60,14 @@ TEST(ConformBaseline, MatchesConfigurations) {
     EXPECT_FALSE(matches({{"gl-driver", "egl"}}, c));
     EXPECT_FALSE(matches({{"mesa", "23.0"}}, c));
     EXPECT_FALSE(matches({{"LP_NUM_THREADS", "1"}}, c));
+    EXPECT_TRUE(matches({{"vk-shader", "exact"}}, c));  // the Lockstep-VK variant: exact unless the run says otherwise
+    Configuration textbook = c;
+    textbook.vkShader = "textbook";
+    EXPECT_FALSE(matches({{"vk-shader", "exact"}}, textbook));
+    EXPECT_TRUE(matches({{"gl-driver", "osmesa"}, {"vk-shader", "textbook"}}, textbook));
+    EXPECT_EQ(configurationOf({{"vk", {{"shader", "textbook"}}}}, "osmesa").vkShader, "textbook");
+    EXPECT_EQ(configurationOf(nlohmann::json::object(), "osmesa").vkShader, "exact");  // results of runs before the variant was recorded
+    EXPECT_EQ(textbook.toJson().value("vk-shader", ""), "textbook");
     EXPECT_EQ(mesaVersionOf("OpenGL 4.5 (Compatibility Profile) Mesa 22.3.6"), "22.3.6");
     EXPECT_EQ(mesaVersionOf("Vulkan 1.3.230 Mesa 23.1.0-devel (LLVM 15.0.6)"), "23.1.0-devel");
     EXPECT_EQ(mesaVersionOf("OpenGL 4.6 NVIDIA 535"), "unknown");
@@ -142,6 +152,71 @@ TEST(ConformShard, OneAndZeroBasedConventionsAgree) {
     EXPECT_FALSE(resolveShard("k8s", 3, k8s, s, e));  // index 3 of 3: 0-based
     EXPECT_TRUE(resolveShard("k8s", 4, k8s, s, e));
     EXPECT_EQ(s.index, 3);
+}
+
+
+// The heaviest shard's time for a partition.
+double heaviest(const std::vector<int>& shard, const std::vector<double>& t, int n) {
+    std::vector<double> load(std::size_t(n), 0.0);
+    for (std::size_t k = 0; k < shard.size(); k++) load[std::size_t(shard[k])] += t[k];
+    return *std::max_element(load.begin(), load.end());
+}
+
+TEST(ConformShard, TimingsPartitionIsAPartitionDeterministicAndBalanced) {
+    // Skewed: sorted order puts the slow cases of one kind next to each other (the 512x512 ones,
+    // a 10-draw model), so interleaving hands them round-robin and leaves shards unequal.
+    std::vector<std::string> names;
+    std::vector<double> t;
+    std::map<std::string, double> timings;
+    for (int k = 0; k < 40; k++) {
+        names.push_back("case" + std::to_string(100 + k));
+        t.push_back(k % 4 == 0 ? 900.0 + k : k < 8 ? 400.0 : 20.0 + (k * 37) % 11);
+        timings[names.back()] = t.back();
+    }
+    for (int n : {1, 2, 3, 4, 7}) {
+        std::vector<double> loads;
+        const std::vector<int> p = partitionCases(names, timings, n, &loads);
+        ASSERT_EQ(p.size(), names.size());
+        std::vector<int> per(std::size_t(n), 0);
+        for (int s : p) { ASSERT_GE(s, 0); ASSERT_LT(s, n); per[std::size_t(s)]++; }  // each case in exactly one shard
+        EXPECT_EQ(std::accumulate(per.begin(), per.end(), 0), int(names.size()));
+        EXPECT_EQ(partitionCases(names, timings, n), p) << n;  // deterministic: every shard process computes the same
+        std::map<std::string, double> reversed(timings.rbegin(), timings.rend());
+        EXPECT_EQ(partitionCases(names, reversed, n), p) << n;
+        EXPECT_DOUBLE_EQ(heaviest(p, t, n), *std::max_element(loads.begin(), loads.end()));
+        std::vector<int> interleaved(names.size());
+        for (std::size_t k = 0; k < names.size(); k++) interleaved[k] = int(k % std::size_t(n));
+        const double total = std::accumulate(t.begin(), t.end(), 0.0), longest = *std::max_element(t.begin(), t.end());
+        EXPECT_LE(heaviest(p, t, n), heaviest(interleaved, t, n)) << n;
+        EXPECT_LE(heaviest(p, t, n), total / n + longest) << n;  // greedy's bound: at most one case over the mean
+        if (n == 4) {
+            EXPECT_LT(heaviest(p, t, n), 0.8 * heaviest(interleaved, t, n)) << "interleaving puts every 900 ms case in shard 0";
+        }
+    }
+    // Without timings for the selection: interleaved, k mod N.
+    std::vector<int> none = partitionCases(names, {{"other", 5.0}}, 3);
+    for (std::size_t k = 0; k < names.size(); k++) EXPECT_EQ(none[k], int(k % 3));
+    // A case without a timing counts as the median of the known ones.
+    const std::vector<int> q = partitionCases({"a", "b", "c", "new"}, {{"a", 10}, {"b", 1}, {"c", 1}}, 2);
+    EXPECT_EQ(q, (std::vector<int>{0, 1, 1, 1}));
+}
+
+TEST(ConformShard, TimingsFiles) {
+    std::map<std::string, double> m;
+    std::string e;
+    ASSERT_TRUE(loadTimings(writeTemp("t1.json", R"({"environment": {}, "cases": [{"name": "a", "wallMs": 12.5}, {"name": "b", "status": "Skip", "wallMs": 0}, {"name": "c"}]})"), m, e)) << e;
+    EXPECT_EQ(m, (std::map<std::string, double>{{"a", 12.5}}));
+    ASSERT_TRUE(loadTimings(writeTemp("t2.json", R"({"lockstep-timings": 1, "ms": {"a": 3, "d": 4}})"), m, e)) << e;
+    EXPECT_EQ(m, (std::map<std::string, double>{{"a", 3}, {"d", 4}}));  // later files override
+    struct Bad { const char* text; const char* where; };
+    for (const Bad& t : {Bad{R"([1, 2])", "expected a results.json"}, Bad{R"({"lockstep-timings": 2, "ms": {}})", "lockstep-timings: not 1"},
+                         Bad{R"({"lockstep-timings": 1, "ms": {"a": -1}})", "ms.a: expected a number"},
+                         Bad{R"({"cases": [{"name": "a", "wallMs": "x"}]})", "cases[0].wallMs"}, Bad{R"({"cases": [{"wallMs": 1}]})", "cases[0].name"}}) {
+        const std::string p = writeTemp("bad-t.json", t.text);
+        EXPECT_FALSE(loadTimings(p, m, e)) << t.text;
+        EXPECT_NE(e.find(p + ": "), std::string::npos) << e;
+        EXPECT_NE(e.find(t.where), std::string::npos) << e;
+    }
 }
 
 }  // namespace
