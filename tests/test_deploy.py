@@ -133,8 +133,63 @@ for i in range(n_gl):  # GitLab's 1-based node i+1 ran the cases of Kubernetes' 
     b = sorted(c["name"] for c in json.load(open(os.path.join(k8s_out, "shard-%d" % i, "results.json")))["cases"])
     check("gitlab_node_%d_is_k8s_index_%d" % (i + 1, i), a == b and a, (a, b))
 
+# The same shards balanced by the single run's timings (LOCKSTEP_TIMINGS): still each case once, same results.
+gt_out = os.path.join(out, "github-timed")
+codes = []
+for i in matrix:
+    env = dict(base_env, **{k: v.replace("${{ matrix.shard }}", str(i)) for k, v in run_step["env"].items()})
+    env.update(LOCKSTEP_OUT=gt_out, LOCKSTEP_TIMINGS=single)
+    codes.append(run([run_step["run"]], env, "gh-timed-%d" % i))
+check("gh_timed_shards_ran", codes == [0] * n_gh, codes)
+parts = [json.load(open(os.path.join(gt_out, "shard-%d" % i, "results.json")))["environment"]["shard"]["partition"] for i in matrix]
+check("gh_timed_partition", all(p.startswith("balanced by the timings of " + single) for p in parts), parts)
+code = run([merge_step["run"]], dict(base_env, LOCKSTEP_OUT=gt_out), "gh-timed-merge")
+check("gh_timed_merge_ran", code == 0, code)
+same_as_single(os.path.join(gt_out, "report", "results.json"), "gh_timed_merged_equals_single_run")
+
 merged_env = json.load(open(os.path.join(gh_out, "report", "results.json")))["environment"]
 check("merged_names_shards", len(merged_env.get("shards", [])) == n_gh and "shard" not in merged_env, merged_env.get("shards"))
+
+# --- deploy/suite.json's baselines: measured reasons that hold ---
+suite = json.load(open(os.path.join(src, "deploy/suite.json")))
+textbook = [r for r in suite["runs"] if r.get("vk-shader") == "textbook"]
+check("suite_textbook_run", len(textbook) == 1 and textbook[0]["gl-driver"] == "osmesa" and textbook[0].get("baseline"), textbook)
+for r in suite["runs"]:
+    b = json.load(open(os.path.join(src, "deploy", r["baseline"])))
+    es = [e for c in b["configurations"] for e in c["expected"]]
+    placeholders = [e["case"] for e in es if "seen on" in e["why"] or "measured:" not in e["why"] or "Why:" not in e["why"]]
+    check("baseline_reasons_measured_" + r["name"], es and not placeholders, placeholders[:5])
+
+
+def entries_of(baseline, **match):
+    b = json.load(open(os.path.join(src, "deploy", baseline)))
+    return {e["case"]: e["why"] for c in b["configurations"] if all(c["match"].get(k) == v for k, v in match.items()) for e in c["expected"]}
+
+
+def holds(name, args, baseline, listed, passing, **match):
+    """The listed cases fail as the baseline says, with the numbers its reasons give; the others pass."""
+    why = entries_of(baseline, **match)
+    files = [os.path.join(src, "tests/cases", n + ".json") for n in listed + passing]
+    res = os.path.join(out, name + ".json")
+    code = subprocess.run([bin_, "conform", "--quiet", "--retries", "0", "--baseline", os.path.join(src, "deploy", baseline), "--results", res] + args + files,
+                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=600).returncode
+    got = {c["name"]: c for c in json.load(open(res))["cases"]}
+    bad = [n for n in listed if got[n]["status"] != "ExpectedFail"] + [n for n in passing if got[n]["status"] != "Pass"]
+    for n in listed:  # the reason's numbers are this run's
+        c = got[n]
+        if c["colorPixelsDiffering"] and "colour: %d px differ" % c["colorPixelsDiffering"] not in why[n]:
+            bad.append(n + ": colour count not in the reason")
+        if (c.get("depthSteps") or {}).get("pixels") and "depth: %d px differ" % c["depthSteps"]["pixels"] not in why[n]:
+            bad.append(n + ": depth count not in the reason")
+    check(name, code == 0 and not bad and all(n in why for n in listed), (code, bad))
+
+
+holds("textbook_baseline_holds", ["--shader", "textbook"], textbook[0]["baseline"], ["lighting/spot_exponent_0", "buffers/cull_back_box"],
+      ["buffers/clear_yellow", "lighting/spot_cutoff_30"], **{"vk-shader": "textbook"})
+holds("softpipe_baseline_holds", ["--gl-driver", "softpipe"], "baselines/mesa-22.3.6.json", ["buffers/cull_front", "primitives/lines_width_3", "transparency/blend_over_opaque"],
+      ["buffers/clear_yellow"], **{"gl-driver": "softpipe"})
+holds("zink_baseline_holds", ["--gl-driver", "zink"], "baselines/mesa-22.3.6.json", ["buffers/clear_depth_value", "primitives/submit_immediate_quads"],
+      ["buffers/clear_yellow"], **{"gl-driver": "zink"})
 
 print("%d failed" % len(failures))
 sys.exit(1 if failures else 0)
