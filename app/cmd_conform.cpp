@@ -359,7 +359,7 @@ int runConform(ConformArgs a) {
                                                   std::to_string(all.size()) + " cases timed, the others count as the median)"
                                             : a.shardTimings.empty() ? "interleaved (case k in shard k mod N)"
                                                                      : "interleaved: none of the cases is in " + joined(a.shardTimings);
-    if (timed && !a.quiet) {  // what the partition expects each shard to take
+    if (timed && shard.count > 1 && !a.quiet) {  // what the partition expects each shard to take
         std::string loads;
         for (double l : load) loads += (loads.empty() ? "" : ", ") + std::to_string(long(std::lround(l)));
         std::fprintf(stderr, "lockstep conform: shards by timings (ms): %s; this is shard %d\n", loads.c_str(), shard.index);

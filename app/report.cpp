@@ -409,6 +409,14 @@ pre{font-size:11px;background:#f4f4f4;padding:6px;max-height:300px;overflow:auto
         }
         h << "</div>";
         imagesHtml(h, c.images);
+        if (c.depthSteps.is_object()) {  // every differing depth sample, not only the worst
+            h << "<div class=\"nums\"><b>depth in D24 steps:</b> " << c.depthSteps.value("pixels", 0) << " samples differ, "
+              << c.depthSteps.value("aLower", 0) << " lower and " << c.depthSteps.value("aHigher", 0) << " higher on GL, at most "
+              << c.depthSteps.value("maxSteps", 0) << (c.depthSteps.value("maxSteps", 0) == 1 ? " step;" : " steps;");
+            const Json by = c.depthSteps.value("bySteps", Json::object());
+            for (auto it = by.begin(); it != by.end(); ++it) h << " " << html(it.key()) << ": " << it.value().dump();
+            h << "</div>";
+        }
         if (c.worstDepth.is_array() && !c.worstDepth.empty()) {
             h << "<table class=\"small\"><tr><th>worst depth pixels (x,y)</th><th>GL D24</th><th>VK D24</th><th>difference</th></tr>";
             for (const Json& w : c.worstDepth)

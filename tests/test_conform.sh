@@ -222,6 +222,9 @@ assert b["state"]["cull"] == "GL_FRONT" and "depth-diff" in b["images"]
 w = c["worstDepth"]
 assert len(w) == 8 and all(x["diff"] == abs(x["gl"] - x["vk"]) >= 1 for x in w), w
 assert "depth-diff" in c["images"] and c["depthPixelsDiffering"] > 0
+d = c["depthSteps"]   # softpipe truncates z to D24 where lavapipe rounds: every differing sample is one step lower on GL
+assert d["pixels"] == c["depthPixelsDiffering"] == d["aLower"] and d["aHigher"] == 0 and d["maxSteps"] == 1 and d["bySteps"] == {"1": d["pixels"]}, d
+assert st[0]["buffers/clear_yellow"]["depthSteps"] is None
 p = st[0]["buffers/clear_yellow"]["probes"]
 assert len(p) == 2 and all(x["glPass"] and x["vkPass"] for x in p), p             # passing probes are kept
 assert p[0]["gl"] == [255, 255, 0, 255] and p[1]["expectedD24"] == 16777215, p
@@ -231,7 +234,7 @@ assert e["run"]["date"].endswith("Z") and e["run"]["durationMs"] > 0 and c["wall
 assert e["gl"]["renderer"] == "softpipe" and "shard" not in e' "$out/one-report/results.json"
 html=$out/one-report/index.html
 grep -q 'id="case-buffers/cull_front"' "$html" && grep -q 'href="#case-buffers/cull_front"' "$html" && grep -q "first divergent draw: draw 1" "$html" &&
-  grep -q "worst depth pixels" "$html" && grep -q "<th>commit</th>" "$html" && grep -q "case file</summary>" "$html" && ok report_html || bad report_html
+  grep -q "worst depth pixels" "$html" && grep -qE "depth in D24 steps:</b> [0-9]+ samples differ, [0-9]+ lower and 0 higher on GL, at most 1 step;" "$html" && grep -q "<th>commit</th>" "$html" && grep -q "case file</summary>" "$html" && ok report_html || bad report_html
 check sharded_env 0 "" -- conform --shard 0/2 --results "$out/shard0.json" "$one"
 check sharded_timed_env 0 "" -- conform --shard 1/2 --shard-timings "$out/statuses.json" --results "$out/shard1-timed.json" "$one"
 py sharded_env_block 'assert r[0]["environment"]["shard"] == {"index": 0, "count": 2, "source": "--shard 0/2", "partition": "interleaved (case k in shard k mod N)"}, r[0]["environment"]["shard"]
