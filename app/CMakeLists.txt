@@ -14,6 +14,8 @@ if(LOCKSTEP_VIEWER)
   add_library(lockstep_tutor STATIC viewer/tutor.cpp)
   target_link_libraries(lockstep_tutor PUBLIC lockstep_viewer PRIVATE PkgConfig::IMGUI)
   target_sources(lockstep PRIVATE cmd_view.cpp viewer/tutor_window.cpp)
+  # Vulkan's create-info structs are initialised as in backend_vk: {sType}, the rest zero.
+  set_source_files_properties(viewer/tutor_window.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
   target_link_libraries(lockstep PRIVATE lockstep_tutor PkgConfig::IMGUI ${CMAKE_DL_LIBS})
   # ImGui's OpenGL2 backend in a module of its own, loaded by `view --backend gl` only
   # (app/viewer/imgui_gl2_module.cpp says why): beside the executable, and installed in lib/lockstep.
