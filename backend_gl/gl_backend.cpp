@@ -189,7 +189,12 @@ struct GlBackend::Impl {
     std::unordered_map<core::MeshId, MeshBuffers> buffers;
     std::unordered_map<std::uint64_t, GLuint> textures;  // by core::Texture::id
     GLuint tempTexture = 0;                              // a texture with id 0, for one draw
-    std::unordered_set<core::MeshId> validated;
+    // Last frame that drew each mesh id (checked once, when first seen) and texture id. The caches
+    // drop what no frame drew for kKeepFrames, so long runs over many frames do not grow.
+    static constexpr std::uint64_t kKeepFrames = 64;
+    std::unordered_map<core::MeshId, std::uint64_t> meshFrame;
+    std::unordered_map<std::uint64_t, std::uint64_t> textureFrame;
+    std::uint64_t frameNo = 0;
     std::vector<const core::NodeXform*> pushed;
     std::vector<std::uint8_t> staging;
 
@@ -277,10 +282,35 @@ struct GlBackend::Impl {
 
     // core::ff::checkMesh (the checks backend_vk makes too), once per mesh id.
     Status validate(const core::Mesh& m, const std::string& label) {
-        if (m.id != 0 && validated.count(m.id)) return {};
+        if (m.id != 0) {
+            auto it = meshFrame.find(m.id);
+            if (it != meshFrame.end()) { it->second = frameNo; return {}; }
+        }
         if (Status st = core::ff::checkMesh(m); !st) return Status::error("backend_gl: " + label + ": " + st.message());
-        if (m.id != 0) validated.insert(m.id);
+        if (m.id != 0) meshFrame.emplace(m.id, frameNo);
         return {};
+    }
+
+    // After a finished frame: buffer objects and textures that no frame drew for kKeepFrames.
+    void evict() {
+        if (++frameNo <= kKeepFrames) return;
+        const std::uint64_t before = frameNo - kKeepFrames;
+        for (auto it = meshFrame.begin(); it != meshFrame.end();) {
+            if (it->second >= before) { ++it; continue; }
+            if (auto b = buffers.find(it->first); b != buffers.end()) {
+                deleteBuffers(b->second);
+                buffers.erase(b);
+            }
+            it = meshFrame.erase(it);
+        }
+        for (auto it = textureFrame.begin(); it != textureFrame.end();) {
+            if (it->second >= before) { ++it; continue; }
+            if (auto t = textures.find(it->first); t != textures.end()) {
+                gl.DeleteTextures(1, &t->second);
+                textures.erase(t);
+            }
+            it = textureFrame.erase(it);
+        }
     }
 
     MeshBuffers upload(const core::Mesh& m) {
@@ -406,6 +436,7 @@ struct GlBackend::Impl {
     // glGenTextures + glTexImage2D(GL_RGBA8) + its filter and wrap parameters, cached per Texture::id
     // (id 0: a temporary texture, deleted after the draw). Leaves the texture bound.
     void bindTexture(const core::Texture& t) {
+        if (t.id != 0) textureFrame[t.id] = frameNo;
         if (t.id != 0) {
             auto it = textures.find(t.id);
             if (it != textures.end()) {
@@ -628,6 +659,7 @@ Status GlBackend::draw(const core::Frame& f) {
     m.timing.waitMs = msSince(t1);
     LOCKSTEP_TRY(m.check("end of frame"));
     m.drawn = true;
+    m.evict();
     return {};
 }
 

@@ -56,7 +56,7 @@ namespace lockstep::backend_vk {
     X(CreateFramebuffer) X(DestroyFramebuffer) X(CreateShaderModule) X(DestroyShaderModule)            \
     X(CreateDescriptorSetLayout) X(DestroyDescriptorSetLayout) X(CreatePipelineLayout)                 \
     X(DestroyPipelineLayout) X(CreateDescriptorPool) X(DestroyDescriptorPool)                          \
-    X(AllocateDescriptorSets) X(UpdateDescriptorSets) X(CreateGraphicsPipelines) X(DestroyPipeline)    \
+    X(AllocateDescriptorSets) X(FreeDescriptorSets) X(UpdateDescriptorSets) X(CreateGraphicsPipelines) X(DestroyPipeline)    \
     X(CmdBeginRenderPass) X(CmdEndRenderPass) X(CmdBindPipeline) X(CmdBindDescriptorSets)              \
     X(CmdBindVertexBuffers) X(CmdBindIndexBuffer) X(CmdDrawIndexed) X(CmdSetViewport)                  \
     X(CmdSetScissor) X(CmdSetDepthBias) X(CmdPipelineBarrier) X(CmdCopyBufferToImage)                 \

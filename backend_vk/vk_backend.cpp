@@ -53,6 +53,17 @@ struct MeshGpu {
     Buffer positions, normals, colors, texcoords;
     std::map<std::string, std::pair<Buffer, PrimitiveList>> lists;  // by splitKey(SplitRules)
     std::map<std::string, EdgeFlagGeometry> edgeFlagged;         // same key, built on first use
+    std::uint64_t lastFrame = 0;                                  // the last frame that drew it
+};
+
+// The caches of meshes and textures drop what no frame has drawn for this many frames, so a long
+// run over many different frames (conform, fuzz) does not grow; an animation keeps everything.
+constexpr std::uint64_t kKeepFrames = 64;
+
+// A cached set-1 descriptor set and the pool it came from.
+struct TextureSet {
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    std::size_t pool = 0;
 };
 
 // One sampler per filter/wrap combination: (min, mag, wrapS, wrapT).
@@ -109,10 +120,13 @@ struct VkBackend::Impl {
     std::unordered_map<core::MeshId, MeshGpu> meshes;
     std::unordered_map<std::uint64_t, ImageGpu> textures;  // by core::Texture::id (0: see tempTextures)
     std::vector<ImageGpu> tempTextures;                    // textures without an id, freed after the next wait
+    std::vector<TextureSet> tempSets;                      // their descriptor sets, freed with them
     std::map<SamplerKey, VkSampler> samplers;
-    std::map<std::pair<VkImageView, VkSampler>, VkDescriptorSet> textureSets;
-    std::vector<VkDescriptorPool> texturePools;            // 64 sets each, added when full
-    uint32_t texturePoolUsed = 0;
+    std::unordered_map<std::uint64_t, std::uint64_t> textureFrame;  // by id: the last frame that drew it
+    std::map<std::pair<VkImageView, VkSampler>, TextureSet> textureSets;
+    std::vector<VkDescriptorPool> texturePools;            // 64 sets each (freeable), added when all are full
+    std::vector<uint32_t> texturePoolLive;                 // sets allocated and not freed, per pool
+    std::uint64_t frameNo = 0;                             // frames drawn
     ImageGpu dummyTexture;                                 // bound for untextured draws (1x1 white)
     core::FrameTiming timing;                              // of the last draw() / readback()
 
@@ -121,6 +135,8 @@ struct VkBackend::Impl {
     Status init(const VkOptions& opt);
     void destroy();
     void destroyTarget();
+    void destroyMesh(MeshGpu& m);
+    void evict();
     Status ensureTarget(int w, int h);
     Status ensureUniforms(std::size_t draws);
     Status ensureMesh(const core::Mesh& mesh, const core::ff::SplitRules& rules, MeshGpu*& gpu, const std::pair<Buffer, core::ff::PrimitiveList>*& list);
@@ -161,12 +177,7 @@ void VkBackend::Impl::destroy() {
     if (ctx.device) {
         vk.DeviceWaitIdle(ctx.device);
         pipes.destroy();
-        for (auto& [id, m] : meshes) {
-            for (Buffer* b : {&m.positions, &m.normals, &m.colors, &m.texcoords}) res.destroyBuffer(*b);
-            for (auto& [k, l] : m.lists) res.destroyBuffer(l.first);
-            for (auto& [k, e] : m.edgeFlagged)
-                for (Buffer* b : {&e.positions, &e.normals, &e.colors, &e.texcoords, &e.corners, &e.internal, &e.indices}) res.destroyBuffer(*b);
-        }
+        for (auto& [id, m] : meshes) destroyMesh(m);
         meshes.clear();
         res.destroyBuffer(uniforms);
         destroyTarget();
@@ -174,16 +185,49 @@ void VkBackend::Impl::destroy() {
         textures.clear();
         for (ImageGpu& t : tempTextures) res.destroyImage(t);
         tempTextures.clear();
+        tempSets.clear();
         res.destroyImage(dummyTexture);
         for (auto& [k, smp] : samplers) vk.DestroySampler(ctx.device, smp, nullptr);
         samplers.clear();
         for (VkDescriptorPool pool : texturePools) vk.DestroyDescriptorPool(ctx.device, pool, nullptr);
         texturePools.clear();
+        texturePoolLive.clear();
         if (descriptorPool) vk.DestroyDescriptorPool(ctx.device, descriptorPool, nullptr);
         descriptorPool = VK_NULL_HANDLE;
         res.destroy();
     }
     ctx.destroy(vk);
+}
+
+void VkBackend::Impl::destroyMesh(MeshGpu& m) {
+    for (Buffer* b : {&m.positions, &m.normals, &m.colors, &m.texcoords}) res.destroyBuffer(*b);
+    for (auto& [k, l] : m.lists) res.destroyBuffer(l.first);
+    for (auto& [k, e] : m.edgeFlagged)
+        for (Buffer* b : {&e.positions, &e.normals, &e.colors, &e.texcoords, &e.corners, &e.internal, &e.indices}) res.destroyBuffer(*b);
+}
+
+// After a frame has been waited for: meshes and textures that no frame drew for kKeepFrames go,
+// with the descriptor sets of those textures.
+void VkBackend::Impl::evict() {
+    if (frameNo <= kKeepFrames) return;
+    const std::uint64_t before = frameNo - kKeepFrames;
+    for (auto it = meshes.begin(); it != meshes.end();) {
+        if (it->second.lastFrame >= before) { ++it; continue; }
+        destroyMesh(it->second);
+        it = meshes.erase(it);
+    }
+    for (auto it = textures.begin(); it != textures.end();) {
+        if (textureFrame[it->first] >= before) { ++it; continue; }
+        for (auto s = textureSets.begin(); s != textureSets.end();) {
+            if (s->first.first != it->second.view) { ++s; continue; }
+            vk.FreeDescriptorSets(ctx.device, texturePools[s->second.pool], 1, &s->second.set);
+            --texturePoolLive[s->second.pool];
+            s = textureSets.erase(s);
+        }
+        res.destroyImage(it->second);
+        textureFrame.erase(it->first);
+        it = textures.erase(it);
+    }
 }
 
 void VkBackend::Impl::destroyTarget() {
@@ -267,6 +311,7 @@ Status VkBackend::Impl::ensureMesh(const core::Mesh& mesh, const core::ff::Split
         it = meshes.emplace(mesh.id, std::move(m)).first;
     }
     gpu = &it->second;
+    gpu->lastFrame = frameNo;
     const std::string key = splitKey(rules);
     auto lit = gpu->lists.find(key);
     if (lit == gpu->lists.end()) {
@@ -333,6 +378,7 @@ Status VkBackend::Impl::textureSet(const core::Draw* d, VkDescriptorSet& out) {
                 it = textures.emplace(t->id, g).first;
             }
             gpu = &it->second;
+            textureFrame[t->id] = frameNo;
         } else {
             tempTextures.emplace_back();
             Status s = res.uploadTexture(t->width, t->height, t->rgba.data(), tempTextures.back());
@@ -367,24 +413,27 @@ Status VkBackend::Impl::textureSet(const core::Draw* d, VkDescriptorSet& out) {
     }
     const auto setKey = std::make_pair(view, sit->second);
     auto dit = textureSets.find(setKey);
-    if (dit != textureSets.end()) { out = dit->second; return {}; }
-    if (texturePools.empty() || texturePoolUsed == 64) {
+    if (dit != textureSets.end()) { out = dit->second.set; return {}; }
+    std::size_t pool = 0;
+    while (pool < texturePools.size() && texturePoolLive[pool] == 64) ++pool;
+    if (pool == texturePools.size()) {
         VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 64};
         VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        dpi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;  // sets of evicted textures go back
         dpi.maxSets = 64;
         dpi.poolSizeCount = 1;
         dpi.pPoolSizes = &ps;
-        VkDescriptorPool pool = VK_NULL_HANDLE;
-        VK_TRY(vk.CreateDescriptorPool(ctx.device, &dpi, nullptr, &pool));
-        texturePools.push_back(pool);
-        texturePoolUsed = 0;
+        VkDescriptorPool p = VK_NULL_HANDLE;
+        VK_TRY(vk.CreateDescriptorPool(ctx.device, &dpi, nullptr, &p));
+        texturePools.push_back(p);
+        texturePoolLive.push_back(0);
     }
     VkDescriptorSetAllocateInfo dsa{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    dsa.descriptorPool = texturePools.back();
+    dsa.descriptorPool = texturePools[pool];
     dsa.descriptorSetCount = 1;
     dsa.pSetLayouts = &pipes.textureSetLayout;
     VK_TRY(vk.AllocateDescriptorSets(ctx.device, &dsa, &out));
-    ++texturePoolUsed;
+    ++texturePoolLive[pool];
     VkDescriptorImageInfo dii{sit->second, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = out;
@@ -393,8 +442,11 @@ Status VkBackend::Impl::textureSet(const core::Draw* d, VkDescriptorSet& out) {
     w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     w.pImageInfo = &dii;
     vk.UpdateDescriptorSets(ctx.device, 1, &w, 0, nullptr);
-    if (t && t->id == 0) return {};  // a temporary view: not cached
-    textureSets.emplace(setKey, out);
+    if (t && t->id == 0) {  // a temporary view: not cached, freed with it
+        tempSets.push_back(TextureSet{out, pool});
+        return {};
+    }
+    textureSets.emplace(setKey, TextureSet{out, pool});
     return {};
 }
 
@@ -413,6 +465,8 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
     LOCKSTEP_TRY(res.wait());
     timing.waitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
     haveFrame = true;
+    ++frameNo;
+    evict();
     return {};
 }
 
@@ -422,6 +476,11 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
     LOCKSTEP_TRY(ensureTarget(frame.width, frame.height));
     for (ImageGpu& t : tempTextures) res.destroyImage(t);  // the previous frame has been waited for
     tempTextures.clear();
+    for (const TextureSet& ts : tempSets) {
+        vk.FreeDescriptorSets(ctx.device, texturePools[ts.pool], 1, &ts.set);
+        --texturePoolLive[ts.pool];
+    }
+    tempSets.clear();
     LOCKSTEP_TRY(ensureUniforms(frame.draws.size()));
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
         const core::Draw& d = frame.draws[i];
