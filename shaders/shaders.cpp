@@ -16,7 +16,10 @@ namespace lockstep::shaders {
 SpirvBlob ffVertSpirv(unsigned variant, ShaderKind kind) {
     static const SpirvBlob exact[kFFVariantCount] = {LOCKSTEP_16(ff_vert)};
     static const SpirvBlob textbook[kFFVariantCount] = {LOCKSTEP_16(ff_textbook_vert)};
-    return (kind == ShaderKind::Textbook ? textbook : exact)[variant % kFFVariantCount];
+    // Not `(cond ? textbook : exact)[i]`: GCC 12 with -fsanitize=undefined miscompiles that into
+    // variant 0 for every i (docs/robustness.md, "Sanitizers").
+    const SpirvBlob* table = kind == ShaderKind::Textbook ? textbook : exact;
+    return table[variant % kFFVariantCount];
 }
 
 SpirvBlob ffFragSpirv(unsigned variant) {
@@ -27,7 +30,8 @@ SpirvBlob ffFragSpirv(unsigned variant) {
 SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind) {
     static const SpirvBlob exact[kFFClipVariantCount] = {LOCKSTEP_8(ff_vert_clip)};
     static const SpirvBlob textbook[kFFClipVariantCount] = {LOCKSTEP_8(ff_textbook_vert_clip)};
-    return (kind == ShaderKind::Textbook ? textbook : exact)[variant % kFFClipVariantCount];
+    const SpirvBlob* table = kind == ShaderKind::Textbook ? textbook : exact;  // as in ffVertSpirv
+    return table[variant % kFFClipVariantCount];
 }
 
 }  // namespace lockstep::shaders
