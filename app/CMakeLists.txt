@@ -30,3 +30,5 @@ target_compile_definitions(lockstep PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURC
 target_sources(lockstep PRIVATE cmd_trace.cpp trace_format.cpp)
 # `lockstep bench`: child process per configuration, workloads and report (docs/bench.md).
 target_sources(lockstep PRIVATE cmd_bench.cpp ${PROJECT_SOURCE_DIR}/bench/workloads.cpp ${PROJECT_SOURCE_DIR}/bench/report.cpp)
+# `lockstep soak`: thousands of frames in one process, memory sampled (docs/robustness.md).
+target_sources(lockstep PRIVATE cmd_soak.cpp)

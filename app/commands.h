@@ -22,5 +22,6 @@ void addAnim(CLI::App& app, int& result);
 void addExplain(CLI::App& app, int& result);  // what a case teaches: manual section, GL calls, Vulkan mechanisms, agreement
 void addTrace(CLI::App& app, int& result);  // every API call of one frame (app/cmd_trace.cpp)
 void addBench(CLI::App& app, int& result);  // frame times of every backend configuration (docs/bench.md)
+void addSoak(CLI::App& app, int& result);  // thousands of frames in one process, resident memory flat (docs/robustness.md)
 
 }  // namespace lockstep::app

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     lockstep::app::addExplain(app, result);
     lockstep::app::addTrace(app, result);
     lockstep::app::addBench(app, result);
+    lockstep::app::addSoak(app, result);
 #ifdef LOCKSTEP_VIEWER
     lockstep::app::addView(app, result);
 #endif

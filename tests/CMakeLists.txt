@@ -102,3 +102,6 @@ set_tests_properties(trace.apitrace PROPERTIES SKIP_RETURN_CODE 77)
 # `lockstep bench --quick`: every configuration produces numbers (results.json checked).
 add_test(NAME bench.quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_quick.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/bench-quick)
 set_tests_properties(bench.quick PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 120 RUN_SERIAL TRUE)
+# The soak, short: frames on both backends, the viewer's loop, conform rounds in one process; RSS flat (scripts/soak.sh is the long one).
+add_test(NAME soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_soak.sh $<TARGET_FILE:lockstep> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/soak)
+set_tests_properties(soak PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=osmesa;${_env}" TIMEOUT 240)
