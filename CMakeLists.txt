@@ -20,6 +20,13 @@ add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(LOCKSTEP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # dlclose keeps libraries mapped, so that LeakSanitizer names the driver a leak is in (see the file).
+  execute_process(COMMAND ${CMAKE_C_COMPILER} -c -O1 ${PROJECT_SOURCE_DIR}/tests/sanitize/keep_loaded.c -o ${CMAKE_BINARY_DIR}/keep_loaded.o
+                  RESULT_VARIABLE _keep_rc)
+  if(NOT _keep_rc EQUAL 0)
+    message(FATAL_ERROR "LOCKSTEP_SANITIZE: cannot compile tests/sanitize/keep_loaded.c")
+  endif()
+  string(APPEND CMAKE_EXE_LINKER_FLAGS " ${CMAKE_BINARY_DIR}/keep_loaded.o -Wl,--export-dynamic-symbol=dlclose")
 endif()
 
 find_package(PkgConfig REQUIRED)

@@ -8,6 +8,7 @@ PREFIX ?= /usr/local
 export XDG_RUNTIME_DIR ?= $(CURDIR)/$(BUILD)/xdg-runtime
 
 .PHONY: demo test build build-lockstep install deps bench clean fuzz-readers
+.PHONY: test-sanitize soak
 
 deps:
 	@./scripts/install-deps.sh
@@ -41,6 +42,15 @@ FUZZ_SECONDS ?= 60
 fuzz-readers: build
 	@./scripts/install-deps.sh --fuzz
 	./tests/fuzz/run.sh $(FUZZ_SECONDS)
+
+# The whole ctest suite built with ASan + UBSan in $(SAN_BUILD); any sanitizer report fails (tests/sanitize/run.sh).
+SAN_BUILD ?= build-asan
+test-sanitize: deps
+	./tests/sanitize/run.sh $(SAN_BUILD)
+
+# The long soak: thousands of frames on both backends, the viewer's loop, conform rounds (scripts/soak.sh).
+soak: build
+	./scripts/soak.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) out
