@@ -105,3 +105,10 @@ set_tests_properties(bench.quick PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 120 RU
 # The soak, short: frames on both backends, the viewer's loop, conform rounds in one process; RSS flat (scripts/soak.sh is the long one).
 add_test(NAME soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_soak.sh $<TARGET_FILE:lockstep> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/soak)
 set_tests_properties(soak PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=osmesa;${_env}" TIMEOUT 240)
+# The sanitizer build (tests/sanitize/run.sh) runs 2-3 times slower: the tests with their own timeout get three times it.
+if(LOCKSTEP_SANITIZE)
+  set_tests_properties(bench.quick PROPERTIES TIMEOUT 360)
+  if(LOCKSTEP_VIEWER)
+    set_tests_properties(viewer.window PROPERTIES TIMEOUT 360)
+  endif()
+endif()

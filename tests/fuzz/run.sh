@@ -38,7 +38,9 @@ for name in gltf 3ds case; do
   mkdir -p $b/corpus/$name
   echo "fuzz_$name: ${secs}s, seeds $(ls $b/seeds/$name | wc -l)"
   # -rss_limit_mb: the harness's limits keep a legal file far below it; -timeout: a hang is a bug.
-  $b/tests/fuzz/fuzz_$name $b/corpus/$name $b/seeds/$name -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 \
+  # -report_slow_units=20: on 2 shared cores a unit can take 15 s of wall time and 1 s of CPU;
+  # only the timeout's 20 s is saved (as NAME-timeout-...), not "slow units" that replay fast.
+  $b/tests/fuzz/fuzz_$name $b/corpus/$name $b/seeds/$name -max_total_time="$secs" -timeout=20 -report_slow_units=20 -rss_limit_mb=2048 \
     -max_len=1048576 -print_final_stats=1 -artifact_prefix=tests/fuzz/crashes/$name- >$b/fuzz-$name.log 2>&1 || status=1
   grep -E "^#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|cov:" $b/fuzz-$name.log | tail -2
 done
