@@ -2,16 +2,7 @@
 # The `lockstep` command as a user meets it: help, exit codes, messages, output files.
 set -u
 bin=$1; out=$2
-rm -rf "$out"; mkdir -p "$out"
-fails=0; passes=0
-check() {  # check NAME EXPECTED_EXIT GREP_PATTERN -- ARGS...
-  local name=$1 want=$2 pattern=$3; shift 4
-  local log="$out/$name.log"
-  "$bin" "$@" >"$log" 2>&1; local got=$?
-  if [ "$got" -ne "$want" ]; then echo "FAIL $name: exit $got, wanted $want"; sed 's/^/  | /' "$log"; fails=$((fails+1)); return; fi
-  if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$log"; then echo "FAIL $name: output lacks /$pattern/"; sed 's/^/  | /' "$log"; fails=$((fails+1)); return; fi
-  echo "ok   $name"; passes=$((passes+1))
-}
+source "$(dirname "$0")/cli_check.sh"
 check help 0 "render" -- --help
 check render_help 0 "--backend" -- render --help
 check no_command 2 "subcommand" --

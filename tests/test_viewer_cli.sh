@@ -3,16 +3,7 @@
 # errors (no window needed), info. Usage: test_viewer_cli.sh LOCKSTEP OUTDIR
 set -u
 bin=$1; out=$2
-rm -rf "$out"; mkdir -p "$out"
-fails=0; passes=0
-check() {  # check NAME EXPECTED_EXIT GREP_PATTERN -- ARGS...
-  local name=$1 want=$2 pattern=$3; shift 4
-  local log="$out/$name.log"
-  "$bin" "$@" >"$log" 2>&1; local got=$?
-  if [ "$got" -ne "$want" ]; then echo "FAIL $name: exit $got, wanted $want"; sed 's/^/  | /' "$log"; fails=$((fails+1)); return; fi
-  if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$log"; then echo "FAIL $name: output lacks /$pattern/"; sed 's/^/  | /' "$log"; fails=$((fails+1)); return; fi
-  echo "ok   $name"; passes=$((passes+1))
-}
+source "$(dirname "$0")/cli_check.sh"
 check version 0 "^lockstep [0-9]+\.[0-9]+\.[0-9]+$" -- --version
 check unknown_command 2 "unknown command 'xyz'" -- xyz
 check unknown_command_lists 2 "commands: render, list" -- frobnicate
