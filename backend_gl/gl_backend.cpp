@@ -436,8 +436,8 @@ struct GlBackend::Impl {
     // glGenTextures + glTexImage2D(GL_RGBA8) + its filter and wrap parameters, cached per Texture::id
     // (id 0: a temporary texture, deleted after the draw). Leaves the texture bound.
     void bindTexture(const core::Texture& t) {
-        if (t.id != 0) textureFrame[t.id] = frameNo;
         if (t.id != 0) {
+            textureFrame[t.id] = frameNo;
             auto it = textures.find(t.id);
             if (it != textures.end()) {
                 gl.BindTexture(GL_TEXTURE_2D, it->second);
