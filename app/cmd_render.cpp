@@ -12,6 +12,7 @@
 #include "backend_gl/gl_backend.h"
 #include "backend_vk/vk_backend.h"
 #include "core/image.h"
+#include "core/io/case_file.h"
 #include "core/io/load.h"
 #include "core/scene.h"
 #include "core/trace.h"
@@ -32,6 +33,7 @@ struct RenderArgs {
     bool trace = false;
     bool bisect = false;  // on a disagreement, the first draw whose buffers differ (bisect.json)
     std::string shader = "exact";  // the Vulkan vertex stage: exact or textbook
+    bool sizeGiven = false, timeGiven = false;  // set from the command line (a case file has its own)
     std::string maxMemory;               // --max-memory SIZE
     std::vector<std::string> limits;     // --limit NAME=VALUE
 };
@@ -115,7 +117,20 @@ int run(const RenderArgs& a) {
     std::vector<std::string> warnings;
     load.warnings = &warnings;
     core::Scene scene;
-    if (core::Status s = core::io::loadModel(a.model, scene, load); !s) return fail(kBadInput, s.message());
+    core::Frame frame;
+    // A case file (or a case name under tests/cases) is one fixed frame: its own size, no time, no controls.
+    const std::string caseFile = caseFileFor(a.model);
+    if (!caseFile.empty()) {
+        if (a.sizeGiven || a.timeGiven || !a.controls.empty())
+            return fail(kBadInput, "'" + a.model + "' is a case file, one fixed frame with its own size: --size, --time and --control apply to models only");
+        core::io::Case c;
+        if (core::Status s = core::io::loadCase(caseFile, c); !s) return fail(kBadInput, s.message());
+        frame = c.frame;
+        scene.name = c.name;
+        w = frame.width, h = frame.height;
+    } else {
+        if (core::Status s = core::io::loadModel(a.model, scene, load); !s) return fail(kBadInput, s.message());
+    }
     for (const std::string& w : warnings) std::fprintf(stderr, "lockstep render: warning: %s\n", w.c_str());
     core::ControlValues values;
     for (const std::string& kv : a.controls) {
@@ -141,7 +156,7 @@ int run(const RenderArgs& a) {
     std::vector<std::string> clamped;
     if (core::Status s = core::checkControls(scene, values, clamped); !s) return fail(kBadInput, "--control " + s.message());
     for (const std::string& c : clamped) std::fprintf(stderr, "lockstep render: warning: --control %s\n", c.c_str());
-    const core::Frame frame = core::evaluate(scene, a.time, values, w, h);
+    if (caseFile.empty()) frame = core::evaluate(scene, a.time, values, w, h);
 
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
@@ -151,7 +166,10 @@ int run(const RenderArgs& a) {
     const int stale = removeStaleOutputs(a.out, err);
     if (stale < 0) return fail(kOutput, err);
 
-    std::printf("scene  %s, t = %.3f s, %dx%d, %zu draws\n", scene.name.c_str(), a.time, w, h, frame.draws.size());
+    if (!caseFile.empty())
+        std::printf("scene  %s (case %s), %dx%d, %zu draws\n", scene.name.c_str(), caseFile.c_str(), w, h, frame.draws.size());
+    else
+        std::printf("scene  %s, t = %.3f s, %dx%d, %zu draws\n", scene.name.c_str(), a.time, w, h, frame.draws.size());
     if (!scene.controls.empty()) {
         std::string used;
         for (const core::Control& c : scene.controls) {
@@ -241,10 +259,10 @@ int run(const RenderArgs& a) {
 void addRender(CLI::App& app, int& result) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render a model on GL and/or Vulkan, write PNGs and compare the buffers");
-    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`) or a .gltf/.glb/.3ds file")->capture_default_str();
+    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`), a .gltf/.glb/.3ds file, a case file (.json) or a case name under tests/cases (e.g. lighting/spot_cutoff_30)")->capture_default_str();
     cmd->add_option("--backend", args->backend, "gl, vk or both")->capture_default_str();
-    cmd->add_option("--size", args->size, "target size WxH")->capture_default_str();
-    cmd->add_option("--time", args->time, "animation time in seconds")->capture_default_str();
+    CLI::Option* size = cmd->add_option("--size", args->size, "target size WxH (models only)")->capture_default_str();
+    CLI::Option* time = cmd->add_option("--time", args->time, "animation time in seconds (models only)")->capture_default_str();
     cmd->add_option("--out", args->out, "folder for gl.png, vk.png, diff.png, mask.png and depth images")->capture_default_str();
     cmd->add_option("--gl-driver", args->glDriver, "osmesa (llvmpipe), softpipe, egl (llvmpipe) or zink")->capture_default_str();
     cmd->add_option("--control", args->controls, "set a control, NAME=VALUE (repeatable; `lockstep list` shows each model's)");
@@ -255,7 +273,11 @@ void addRender(CLI::App& app, int& result) {
         ->check(CLI::IsMember({"exact", "textbook"}))->capture_default_str();
     cmd->add_option("--max-memory", args->maxMemory, "memory a model file may make Lockstep allocate, e.g. 8G (default 4G; same as --limit memory=SIZE)");
     cmd->add_option("--limit", args->limits, "raise a reader limit, NAME=VALUE: memory, file-size (256M), nodes (100000), texture-side (16384), json-depth (256)");
-    cmd->callback([args, &result] { result = run(*args); });
+    cmd->callback([args, size, time, &result] {
+        args->sizeGiven = size->count() > 0;
+        args->timeGiven = time->count() > 0;
+        result = run(*args);
+    });
 }
 
 }  // namespace lockstep::app

@@ -45,8 +45,9 @@ bool endsWith(const std::string& s, const char* suffix) {
     return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
 }
 
-// The case file a CASE name stands for, or "" when it names none.
-std::string caseFile(const std::string& source) {
+}  // namespace
+
+std::string caseFileFor(const std::string& source) {
     if (endsWith(source, ".json")) return source;
 #ifdef LOCKSTEP_SOURCE_DIR
     if (core::findModel(source)) return {};
@@ -56,6 +57,8 @@ std::string caseFile(const std::string& source) {
 #endif
     return {};
 }
+
+namespace {
 
 int run(const TraceArgs& a) {
     if (a.format != "text" && a.format != "json" && a.format != "html")
@@ -74,7 +77,7 @@ int run(const TraceArgs& a) {
     TraceReport report;
     report.source = a.source;
     core::Frame frame;
-    if (const std::string file = caseFile(a.source); !file.empty()) {
+    if (const std::string file = caseFileFor(a.source); !file.empty()) {
         core::io::Case c;
         if (core::Status s = core::io::loadCase(file, c); !s) return fail(kBadInput, s.message());
         frame = c.frame;

@@ -156,10 +156,10 @@ int run(const ViewArgs& a, const CliInfo& cli) {
         return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
     core::Scene scene;
     std::unique_ptr<ViewState> state;
-    const bool isCase = a.model.size() > 5 && a.model.compare(a.model.size() - 5, 5, ".json") == 0;
-    if (isCase) {
+    const std::string caseFile = caseFileFor(a.model);
+    if (!caseFile.empty()) {
         core::io::Case c;
-        if (core::Status s = core::io::loadCase(a.model, c); !s) return fail(kBadInput, s.message());
+        if (core::Status s = core::io::loadCase(caseFile, c); !s) return fail(kBadInput, s.message());
         state = std::make_unique<ViewState>(c.frame, c.name);
         scene.name = c.name;
         if (!cli.sizeGiven) w = c.frame.width, h = c.frame.height;
@@ -344,7 +344,7 @@ int run(const ViewArgs& a, const CliInfo& cli) {
 void addView(CLI::App& app, int& result) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand("view", "Show a model in a window on GL, Vulkan or both (split), and drive it with keys, mouse or a script");
-    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`), a .gltf/.glb/.3ds file or a case .json")->capture_default_str();
+    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`), a .gltf/.glb/.3ds file, a case file (.json) or a case name under tests/cases")->capture_default_str();
     cmd->add_option("--backend", args->backend, "gl (GL window), vk (Vulkan swapchain) or split (GL | VK | difference)")->capture_default_str();
     CLI::Option* size = cmd->add_option("--size", args->size, "size of each picture WxH (split: the window is three of them wide; a case: its own size)")->capture_default_str();
     cmd->add_option("--gl-driver", args->glDriver, "split: the offscreen GL driver (osmesa, softpipe, egl, zink)")->capture_default_str();

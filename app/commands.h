@@ -2,10 +2,16 @@
 // 3 a backend failed, 4 an output could not be written (the message gives the OS's reason).
 #pragma once
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace lockstep::app {
 
 enum Exit { kOk = 0, kMismatch = 1, kBadInput = 2, kFailure = 3, kOutput = 4 };
+
+// The case file a model argument stands for: SOURCE itself when it ends in .json, the file of a case
+// name under the source tree's tests/cases (e.g. "lighting/spot_cutoff_30") when SOURCE is not a
+// built-in model, else "" (app/cmd_trace.cpp). render, view and trace take either.
+std::string caseFileFor(const std::string& source);
 
 // Each registers its subcommand; the callback stores the exit code in `result`.
 void addRender(CLI::App& app, int& result);

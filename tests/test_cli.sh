@@ -37,6 +37,11 @@ check bad_limit 2 "unknown limit 'frobs'" -- render --limit frobs=3 --out "$out/
 "$bin" export desk-fan "$out/fan.glb" >/dev/null 2>&1
 check memory_limit 2 "past the memory limit of 64 KiB .*--max-memory" -- render "$out/fan.glb" --max-memory 64K --out "$out/x"
 check fan_glb_ok 0 "wrote" -- render "$out/fan.glb" --backend gl --size 16x16 --out "$out/fanglb"
+# A case, by name under tests/cases or by file: its own frame and size; --size/--time/--control refused.
+check case_by_name 0 "scene  primitives/wide_points_past_the_viewport \(case .*tests/cases/primitives/wide_points_past_the_viewport.json\), [0-9]+x[0-9]+, 1 draws" -- render primitives/wide_points_past_the_viewport --out "$out/case"
+check case_by_file 0 "colour: exact" -- render "$(dirname "$0")/cases/polygon/front_line_back_fill_in_order.json" --out "$out/case"
+check case_with_size 2 "is a case file, one fixed frame with its own size: --size, --time and --control apply to models only" -- render primitives/wide_points_past_the_viewport --size 64x64 --out "$out/x"
+check case_bad_file 2 "no_such_case.json" -- render "$out/no_such_case.json" --out "$out/x"
 # Stale output: the files of an earlier run (and temporary files of a killed one) are removed, nothing else.
 mkdir -p "$out/stale"; touch "$out/stale/vk.png" "$out/stale/side-by-side.png" "$out/stale/gl.png.tmp.4242" "$out/stale/notes.txt"
 check stale 0 "clean  removed 3 files of an earlier run" -- render --backend gl --size 16x16 --out "$out/stale"
