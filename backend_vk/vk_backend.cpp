@@ -496,6 +496,8 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
         const uint32_t offset = uint32_t(uniformStride * i);
         std::memcpy(static_cast<char*>(uniforms.mapped) + offset, &plan.uniforms, sizeof(plan.uniforms));
         const VkViewport wide{plan.viewport[0], plan.viewport[1], plan.viewport[2], plan.viewport[3], plan.viewport[4], plan.viewport[5]};
+        const float* cp = plan.clipPointsViewport;
+        const VkViewport clipPointsViewport{cp[0], cp[1], cp[2], cp[3], cp[4], cp[5]};
         std::vector<Recorded> passes;
         for (const core::ff::RasterPass& pass : plan.passes) {
             const EdgeFlagGeometry* edges = nullptr;
@@ -510,7 +512,8 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
             VkPipeline pipeline = VK_NULL_HANDLE;
             LOCKSTEP_TRY(pipes.get(pipelineKey(plan, p, d, list->second.topology), pipeline));
             passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, pass.depthBias ? d.state.polygonOffsetUnits : 0.0f,
-                              pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport, wide});
+                              pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport || pass.clipPoints,
+                              pass.clipPoints ? clipPointsViewport : wide});
         }
         if (plan.perPrimitive && passes.size() > 1) {
             for (uint32_t t = 0; t + 3 <= uint32_t(list->second.indices.size()); t += 3)

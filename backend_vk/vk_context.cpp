@@ -185,6 +185,10 @@ Status VkContext::checkDevice(Vk& vk) {
     limits.maxPointSize = props.limits.pointSizeRange[1];
     limits.minLineWidth = props.limits.lineWidthRange[0];
     limits.maxLineWidth = props.limits.lineWidthRange[1];
+    // Optional: glPolygonMode(GL_POINT) of triangles that need clipping replays Mesa's clipper in
+    // a geometry shader that writes gl_PointSize (shaders/ff_clip_points.geom); without them those
+    // passes are drawn as before.
+    limits.clipPointsShader = f2.features.geometryShader && f2.features.shaderTessellationAndGeometryPointSize;
     return {};
 }
 
@@ -214,6 +218,8 @@ Status VkContext::createDevice(Vk& vk) {
     on.features.wideLines = VK_TRUE;
     on.features.fillModeNonSolid = VK_TRUE;
     on.features.shaderClipDistance = VK_TRUE;
+    on.features.geometryShader = limits.clipPointsShader ? VK_TRUE : VK_FALSE;
+    on.features.shaderTessellationAndGeometryPointSize = limits.clipPointsShader ? VK_TRUE : VK_FALSE;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     qci.queueFamilyIndex = queueFamily;

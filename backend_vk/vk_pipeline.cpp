@@ -92,7 +92,7 @@ struct FixedState {
 };
 
 void fillFixedState(const PipelineKey& key, FixedState& s) {
-    s.clip.negativeOneToOne = VK_TRUE;  // GL clip-space z in [-w, w]
+    s.clip.negativeOneToOne = key.clipPoints ? VK_FALSE : VK_TRUE;  // GL clip-space z in [-w, w] (the clip-points stage writes window z)
     s.vp.pNext = &s.clip;
     s.vp.viewportCount = 1;
     s.vp.scissorCount = 1;
@@ -130,6 +130,15 @@ PipelineKey pipelineKey(const core::ff::DrawPlan& plan, const core::ff::RasterPa
     PipelineKey key{topology, pass.cull, st.frontFace, st.depthTest, st.depthMask, st.depthFunc, st.blend, st.blendSrc, st.blendDst,
                     pass.mode, pass.lineWidth, pass.depthBias, pass.variant, pass.key};
     key.clipViewport = plan.clipViewport;
+    if (pass.clipPoints) {  // triangles in, points out: no polygon mode, culling or bias of Vulkan's
+        key.clipPoints = true;
+        key.gsSpec = pass.gsKey;
+        key.clipViewport = false;
+        key.polygonMode = core::PolygonMode::Fill;
+        key.cull = core::CullMode::None;
+        key.depthBias = false;
+        key.lineWidth = 1.0f;
+    }
     if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
     if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
     return key;
@@ -200,7 +209,7 @@ Status VkPipelines::createLayouts() {
     bind.binding = 0;
     bind.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
     bind.descriptorCount = 1;
-    bind.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    bind.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | (ctx_->limits.clipPointsShader ? VK_SHADER_STAGE_GEOMETRY_BIT : 0);
     VkDescriptorSetLayoutCreateInfo dsl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     dsl.bindingCount = 1;
     dsl.pBindings = &bind;
@@ -235,6 +244,8 @@ Status VkPipelines::createModules(shaders::ShaderKind kind) {
         LOCKSTEP_TRY(module(shaders::ffFragSpirv(v), frag_[v]));
     }
     for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v, kind), vertClip_[v]));
+    if (ctx_->limits.clipPointsShader)
+        for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffClipPointsGeomSpirv(v), geomClipPoints_[v]));
     return {};
 }
 
@@ -247,6 +258,7 @@ void VkPipelines::destroy() {
     for (VkShaderModule m : vert_) if (m) vk.DestroyShaderModule(device, m, nullptr);
     for (VkShaderModule m : frag_) if (m) vk.DestroyShaderModule(device, m, nullptr);
     for (VkShaderModule m : vertClip_) if (m) vk.DestroyShaderModule(device, m, nullptr);
+    for (VkShaderModule& m : geomClipPoints_) if (m) { vk.DestroyShaderModule(device, m, nullptr); m = VK_NULL_HANDLE; }
     if (layout) vk.DestroyPipelineLayout(device, layout, nullptr);
     if (textureSetLayout) vk.DestroyDescriptorSetLayout(device, textureSetLayout, nullptr);
     if (setLayout) vk.DestroyDescriptorSetLayout(device, setLayout, nullptr);
@@ -265,18 +277,33 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     for (int i = 0; i < kSpecVertexCount; ++i) vEntries[i] = {kSpecIds[i], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
     for (int i = kSpecVertexCount; i < kSpecCount; ++i)
         fEntries[i - kSpecVertexCount] = {kSpecIds[i], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
-    VkSpecializationInfo vSpec{uint32_t(kSpecVertexCount), vEntries, sizeof(FFKey), key.spec.data()};
+    // The clip-points pipeline: the vertex stage passes the clip position on (no point placement),
+    // the geometry stage gets the point size and its own key, the fragment stage has no edge flags.
+    FFKey vKey = key.spec;
+    if (key.clipPoints) { vKey[kSpecPointSize] = 0; vKey[kSpecPolygonPoints] = 0; }
+    const std::int32_t gData[5] = {key.spec[kSpecPointSize], key.gsSpec[0], key.gsSpec[1], key.gsSpec[2], key.gsSpec[3]};
+    const uint32_t gIds[5] = {FF_SPEC_POINT_SIZE, FF_SPEC_GS_CULL, FF_SPEC_GS_FACES, FF_SPEC_GS_FRONT_CCW, FF_SPEC_GS_TWO_SIDE};
+    VkSpecializationMapEntry gEntries[5];
+    for (uint32_t i = 0; i < 5; ++i) gEntries[i] = {gIds[i], uint32_t(i * sizeof(std::int32_t)), sizeof(std::int32_t)};
+    VkSpecializationInfo vSpec{uint32_t(kSpecVertexCount), vEntries, sizeof(FFKey), vKey.data()};
     VkSpecializationInfo fSpec{uint32_t(kSpecCount - kSpecVertexCount), fEntries, sizeof(FFKey), key.spec.data()};
-    VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    VkSpecializationInfo gSpec{5, gEntries, sizeof(gData), gData};
+    const unsigned fragVariant = key.clipPoints ? (key.variant & ~unsigned(shaders::kFFVariantEdgeFlags)) : key.variant;
+    VkPipelineShaderStageCreateInfo stages[3]{};
+    stages[0].sType = stages[1].sType = stages[2].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
     stages[0].module = key.clipViewport ? vertClip_[key.variant % shaders::kFFClipVariantCount] : vert_[key.variant];
     stages[0].pName = "main";
     stages[0].pSpecializationInfo = &vSpec;
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = frag_[key.variant];
+    stages[1].module = frag_[fragVariant];
     stages[1].pName = "main";
     stages[1].pSpecializationInfo = &fSpec;
+    stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
+    stages[2].module = geomClipPoints_[key.variant % shaders::kFFVariantCount];
+    stages[2].pName = "main";
+    stages[2].pSpecializationInfo = &gSpec;
+    if (key.clipPoints && !stages[2].module) return Status::error("backend_vk: a clip-points pipeline without geometry shaders");
 
     VkVertexInputBindingDescription bindings[6] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
                                                    {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
@@ -302,7 +329,7 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     FixedState fs;
     fillFixedState(key, fs);
     VkGraphicsPipelineCreateInfo gpi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-    gpi.stageCount = 2;
+    gpi.stageCount = key.clipPoints ? 3 : 2;
     gpi.pStages = stages;
     gpi.pVertexInputState = &vin;
     gpi.pInputAssemblyState = &ia;

@@ -6,6 +6,8 @@
 // specialisation constants (core::ff::FFKey, ids in core/ff/shader_interface.h). Every pipeline
 // uses provoking vertex LAST, Bresenham lines and depth clip control negativeOneToOne (GL's z).
 #pragma once
+#include <array>
+#include <cstdint>
 #include <map>
 #include <tuple>
 
@@ -33,7 +35,9 @@ struct PipelineKey {
     unsigned variant;        // FF_VARIANT_* bits: which ff.vert / ff.frag modules
     core::ff::FFKey spec;
     bool clipViewport = false;  // ff.vert's FF_CLIP_VIEWPORT module (wide lines under a widened viewport)
-    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec, clipViewport); }
+    bool clipPoints = false;    // ff_clip_points.geom between the stages, clip z in [0, w] (RasterPass::clipPoints)
+    std::array<std::int32_t, 4> gsSpec{};  // its specialisation constants (RasterPass::gsKey)
+    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec, clipViewport, clipPoints, gsSpec); }
     bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
 };
 
@@ -62,6 +66,7 @@ private:
     const VkContext* ctx_ = nullptr;
     VkShaderModule vert_[shaders::kFFVariantCount] = {}, frag_[shaders::kFFVariantCount] = {};  // by variant bits
     VkShaderModule vertClip_[shaders::kFFClipVariantCount] = {};                              // FF_CLIP_VIEWPORT
+    VkShaderModule geomClipPoints_[shaders::kFFVariantCount] = {};                            // ff_clip_points.geom (when supported)
     std::map<PipelineKey, VkPipeline> pipelines_;
 };
 

@@ -34,4 +34,9 @@ SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind) {
     return table[variant % kFFClipVariantCount];
 }
 
+SpirvBlob ffClipPointsGeomSpirv(unsigned variant) {
+    static const SpirvBlob blobs[kFFVariantCount] = {LOCKSTEP_16(ff_clip_points_geom)};
+    return blobs[variant % kFFVariantCount];
+}
+
 }  // namespace lockstep::shaders

@@ -34,4 +34,8 @@ SpirvBlob ffFragSpirv(unsigned variant);  // ff.frag: colour select, texture env
 constexpr unsigned kFFClipVariantCount = FF_CLIP_VARIANT_COUNT;
 SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind = ShaderKind::Exact);
 
+// ff_clip_points.geom: glPolygonMode(GL_POINT) of triangles that need clipping, Mesa's clip, cull,
+// twoside, flatshade and unfilled stages (same interface variants as ff.vert's outputs).
+SpirvBlob ffClipPointsGeomSpirv(unsigned variant);
+
 }  // namespace lockstep::shaders

@@ -214,7 +214,11 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     const bool readsColour = !(d.texture && d.texEnv == TexEnv::Replace) && (st.lighting || !d.mesh->colors.empty());
     p.rules.flat = st.shadeModel == ShadeModel::Flat && readsColour;
     p.rules.indexedPath = indexedPath;
-    p.rules.asList = p.perPrimitive;
+    // glPolygonMode(GL_POINT) of triangles that need clipping (any vertex outside the clip volume):
+    // Mesa's clipper in a geometry shader, which needs the triangles in the draw module's order.
+    const bool pointMode = polygons && (st.polygonFront == PolygonMode::Point || st.polygonBack == PolygonMode::Point);
+    const bool clipPoints = limits.clipPointsShader && pointMode && anyOutsideClipVolume(*d.mesh, p.uniforms);
+    p.rules.asList = p.perPrimitive || clipPoints;
     if (mode == Prim::Quads || mode == Prim::QuadStrip) p.rules.pipelineChunks = pipelineChunks(*d.mesh, p.uniforms, indexedPath, unfilled);
 
     if (!polygons || st.polygonFront == st.polygonBack) {
@@ -245,6 +249,23 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         pass.variant = variantFor(p.uniforms, d) | (pass.edgeFlags ? unsigned(FF_VARIANT_EDGE_FLAGS) : 0u);
         pass.key = keyFor(p.uniforms, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? ffLegacyPointSize(st.pointSize) : 0, polygons);
         if (pass.edgeFlags) pass.key[kSpecEdgePass] = pass.mode == PolygonMode::Line ? 1 : 2;
+        // (offset points stay on lavapipe's path: its offset stage sees the unclipped triangle)
+        if (clipPoints && pass.mode == PolygonMode::Point && !pass.depthBias) {
+            pass.clipPoints = true;
+            const int cull = st.cull == CullMode::Front ? 1 : st.cull == CullMode::Back ? 2 : st.cull == CullMode::FrontAndBack ? 3 : 0;
+            const int faces = (st.polygonFront == PolygonMode::Point ? 1 : 0) | (st.polygonBack == PolygonMode::Point ? 2 : 0);
+            pass.gsKey = {cull, faces, st.frontFace == FrontFace::CW ? 1 : 0, (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide) ? 1 : 0};
+            pass.cull = CullMode::None;  // the geometry shader culls (a point has no facing)
+            // The points are placed through a Vulkan viewport covering the target with a margin
+            // wider than a point, at w = 1 and depth range [0, 1] (ff_clip_points.geom).
+            const float margin = float(ffLegacyPointSize(st.pointSize)) + 8.0f + 0.002f * float(std::max(frame.width, frame.height));
+            const float w[4] = {-margin, -margin, float(frame.width) + 2.0f * margin, float(frame.height) + 2.0f * margin};
+            std::copy(w, w + 4, p.clipPointsViewport);
+            p.clipPointsViewport[4] = 0.0f;
+            p.clipPointsViewport[5] = 1.0f;
+            const float hw = w[2] * 0.5f, hh = w[3] * 0.5f;  // lavapipe's get_viewport_xform
+            p.uniforms.rasterViewport = glm::vec4(hw + w[0], hh + w[1], hw, hh);
+        }
     }
     return p;
 }

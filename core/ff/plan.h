@@ -43,6 +43,7 @@ struct DeviceLimits {
     float minLineWidth = 1.0f, maxLineWidth = 1.0f;
     float maxViewport[2] = {0.0f, 0.0f};     // maxViewportDimensions
     float viewportBounds[2] = {0.0f, 0.0f};  // viewportBoundsRange
+    bool clipPointsShader = false;           // geometryShader + its gl_PointSize: RasterPass::clipPoints possible
 };
 
 // --- Mesa's fixed-function program key, as the shaders' specialisation constants ---
@@ -67,6 +68,11 @@ struct RasterPass {
     const char* name = "";                  // "", " (front faces)", " (back faces)"
     bool depthBias = false;                 // polygon offset (the draw's glPolygonOffset) applies: llvmpipe's rule, see plan.cpp
     bool edgeFlags = false;                 // GL_LINE / GL_POINT over split polygons: GL's edge flags
+    // GL_POINT mode of a draw with a vertex outside the clip volume: the triangles go through
+    // shaders/ff_clip_points.geom (Mesa's clip, cull, twoside, flatshade and unfilled stages), drawn
+    // under DrawPlan::clipPointsViewport with clip z in [0, w]. gsKey: its specialisation constants.
+    bool clipPoints = false;
+    std::array<std::int32_t, 4> gsKey{};    // FF_SPEC_GS_CULL, _FACES, _FRONT_CCW, _TWO_SIDE
     float lineWidth = 1.0f;                 // the rasterised line width (1 unless lines are drawn)
     unsigned variant = 0;                   // FF_VARIANT_* bits: which shader modules
     FFKey key{};                            // specialisation constants
@@ -80,6 +86,7 @@ struct DrawPlan {
     bool clipViewport = false;              // FF_CLIP_VIEWPORT module: clip distances at GL's volume
     bool wideViewport = false;              // rasterise under `viewport` instead of the frame's
     float viewport[6] = {0, 0, 0, 0, 0, 1}; // x, y, width, height, min depth, max depth
+    float clipPointsViewport[6] = {0, 0, 0, 0, 0, 1};  // for RasterPass::clipPoints (uniforms.rasterViewport)
     std::vector<RasterPass> passes;
 };
 

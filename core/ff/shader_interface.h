@@ -43,6 +43,11 @@
 #define FF_SPEC_ALPHA_FUNC 31       // -1: no alpha test, else core::CompareFunc
 #define FF_SPEC_TEX_ENV 32          // FF_TEXTURED: 0 GL_MODULATE, 1 GL_REPLACE, 2 GL_DECAL
 #define FF_SPEC_EDGE_PASS 33        // FF_EDGE_FLAGS: 1 GL_LINE, 2 GL_POINT pass over split polygons
+// ff_clip_points.geom (glPolygonMode GL_POINT of triangles that need clipping; its point size is FF_SPEC_POINT_SIZE)
+#define FF_SPEC_GS_CULL 40          // GL's glCullFace: bit 0 front, bit 1 back (Mesa's cull stage)
+#define FF_SPEC_GS_FACES 41         // the faces whose polygon mode is GL_POINT in this pass: bit 0 front, bit 1 back
+#define FF_SPEC_GS_FRONT_CCW 42     // gallium's front_ccw (window y down): glFrontFace(GL_CW)
+#define FF_SPEC_GS_TWO_SIDE 43      // the twoside stage runs (lighting with two-sided lighting)
 
 // Interface variants (which varyings exist), OR-ed; each is one compiled module of ff.vert/ff.frag
 // with the matching -D (shaders/CMakeLists.txt).
@@ -77,6 +82,7 @@
     V(mat4, texMatrix)        /* GL_TEXTURE matrix (Frame::textureMatrix like Mesa's stack) */      \
     V(vec4, viewport)         /* xy translate, zw scale: window = ndc * scale + translate */        \
     V(vec4, rasterViewport)   /* the same for the Vulkan viewport the draw is recorded with */      \
+    V(vec4, viewportDepth)    /* x: GL's window z scale, y: translate (Mesa's, from float near/far) */ \
     A(FFLight, lights, FF_MAX_LIGHTS) /* enabled lights, compacted, in GL index order */
 
 #endif
