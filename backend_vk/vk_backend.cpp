@@ -92,6 +92,7 @@ struct Recorded {
     const EdgeFlagGeometry* edges;  // non-null: a GL_LINE / GL_POINT pass over split polygons
     uint32_t offset;                // of the draw's FFUniforms
     VkDescriptorSet textureSet;
+    bool dynamicBias;               // the pipeline takes vkCmdSetDepthBias (depth bias enabled)
     float biasUnits, biasFactor;
     uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
     bool wideViewport;              // recorded under `viewport` instead of the frame's
@@ -510,8 +511,9 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
                 p.key[core::ff::kSpecEdgePass] = 0;
             }
             VkPipeline pipeline = VK_NULL_HANDLE;
-            LOCKSTEP_TRY(pipes.get(pipelineKey(plan, p, d, list->second.topology), pipeline));
-            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, pass.depthBias ? d.state.polygonOffsetUnits : 0.0f,
+            const PipelineKey key = pipelineKey(plan, p, d, list->second.topology);
+            LOCKSTEP_TRY(pipes.get(key, pipeline));
+            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, key.depthBias, pass.depthBias ? d.state.polygonOffsetUnits : 0.0f,
                               pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport || pass.clipPoints,
                               pass.clipPoints ? clipPointsViewport : wide});
         }
@@ -555,7 +557,7 @@ Status VkBackend::Impl::record(const core::Frame& frame, const std::vector<Recor
             vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline);
             bound = r.pipeline;
         }
-        if (r.biasUnits != 0.0f || r.biasFactor != 0.0f || d.state.polygonOffsetFill || d.state.polygonOffsetLine || d.state.polygonOffsetPoint)
+        if (r.dynamicBias)  // (only then: setting state a pipeline does not declare dynamic is invalid, VUID-vkCmdDrawIndexed-None-02859)
             // glPolygonOffset(factor, units): constant = units (lavapipe and llvmpipe scale units by
             // the same depth-format rule), slope = factor.
             vk.CmdSetDepthBias(cmd, r.biasUnits, 0.0f, r.biasFactor);

@@ -17,6 +17,8 @@
 //   emit_poly     the fan (inlist[i-1], inlist[i], inlist[0]) with edge_first / middle / last;
 //   cull_tri      det = ex * fy - ey * fx from window coordinates, det == 0 counts as back;
 //   twoside_tri   the back colour when det * sign < 0;
+//   offset_tri    GL_POLYGON_OFFSET_POINT: z += units * mrd * 2 + max(|dz/dx|, |dz/dy|) * factor
+//                 from this triangle's window coordinates, saturated (kOffset);
 //   flatshade     every vertex takes the provoking vertex's colour (the original v2);
 //   unfilled      the polygon mode by det >= 0; a point at v0, v1, v2 when the triangle's edge
 //                 flag and the vertex's edge flag are both set.
@@ -65,6 +67,7 @@ layout(constant_id = FF_SPEC_GS_CULL) const int kCull = 0;
 layout(constant_id = FF_SPEC_GS_FACES) const int kFaces = 3;
 layout(constant_id = FF_SPEC_GS_FRONT_CCW) const bool kFrontCCW = false;
 layout(constant_id = FF_SPEC_GS_TWO_SIDE) const bool kTwoSideStage = false;
+layout(constant_id = FF_SPEC_GS_OFFSET) const bool kOffset = false;
 
 // At most 3 + 6 vertices after six planes; the pool holds the 3 originals and 2 per plane.
 const int kMaxList = 12;
@@ -118,14 +121,15 @@ void interp(int dst, float t, int o, int i) {
 
 // The point of vertex v: its GL window position snapped like llvmpipe's point setup (and nudged
 // like ff.vert's nudgedPoint), placed through the Vulkan viewport u.rasterViewport at w = 1.
-void emitPoint(int v, vec4 front, vec4 back) {
+void emitPoint(int v, float z, vec4 front) {
+    if (any(greaterThan(abs(W[v].xy), vec2(1.0e6)))) return;  // far outside (and no int overflow below)
     ivec2 fx = ivec2(roundEven(W[v].xy * 256.0));
     const int edge = (kPointSize & 1) != 0 ? 0 : 128;
     fx += ivec2(equal(fx & 255, ivec2(edge)));
     precise vec2 snapped = vec2(fx) / 256.0;
     precise vec2 ndc = (snapped - u.rasterViewport.xy) / u.rasterViewport.zw;
     if (any(greaterThan(abs(ndc), vec2(0.999)))) return;  // beyond the margin: no pixel of it is in the target
-    gl_Position = vec4(ndc, clamp(W[v].z, 0.0, 1.0), 1.0);
+    gl_Position = vec4(ndc, clamp(z, 0.0, 1.0), 1.0);
     gl_PointSize = float(kPointSize);
     vFront = front;
 #ifdef FF_TWO_SIDE
@@ -156,6 +160,20 @@ void triangle(int v0, int v1, int v2, uint flags) {
     if ((kFaces & (modeFront ? 1 : 2)) == 0) return;
     const bool backColour = kTwoSideStage && (kFrontCCW ? det > 0.0 : det < 0.0);
     const int vs[3] = int[3](v0, v1, v2);
+    float z[3] = float[3](W[v0].z, W[v1].z, W[v2].z);
+    if (kOffset) {  // do_offset_tri on this triangle's copies of the vertices
+        precise float invDet = 1.0 / det;
+        precise float ez = W[v0].z - W[v2].z, fz = W[v1].z - W[v2].z;
+        precise float a0 = ey * fz, a1 = ez * fy, b0 = ez * fx, b1 = ex * fz;
+        precise float oa = a0 - a1, ob = b0 - b1;
+        precise float dzdx = abs(oa * invDet), dzdy = abs(ob * invDet);
+        precise float mult = (dzdx > dzdy ? dzdx : dzdy) * u.viewportDepth.w;
+        precise float zoffset = u.viewportDepth.z + mult;
+        for (int k = 0; k < 3; ++k) {
+            precise float o = z[k] + zoffset;
+            z[k] = o < 0.0 ? 0.0 : (o > 1.0 ? 1.0 : o);  // SATURATE
+        }
+    }
     for (int k = 0; k < 3; ++k) {
         if ((flags & (1u << k)) == 0u || !EF[vs[k]]) continue;
 #ifdef FF_FLAT
@@ -163,7 +181,7 @@ void triangle(int v0, int v1, int v2, uint flags) {
 #else
         const int c = vs[k];
 #endif
-        emitPoint(vs[k], backColour ? B[c] : F[c], B[c]);
+        emitPoint(vs[k], z[k], backColour ? B[c] : F[c]);
     }
 }
 

@@ -251,12 +251,20 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         pass.variant = variantFor(p.uniforms, d) | (pass.edgeFlags ? unsigned(FF_VARIANT_EDGE_FLAGS) : 0u);
         pass.key = keyFor(p.uniforms, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? ffLegacyPointSize(st.pointSize) : 0, polygons);
         if (pass.edgeFlags) pass.key[kSpecEdgePass] = pass.mode == PolygonMode::Line ? 1 : 2;
-        // (offset points stay on lavapipe's path: its offset stage sees the unclipped triangle)
-        if (clipPoints && pass.mode == PolygonMode::Point && !pass.depthBias) {
+        // Offset points: the draw module's offset stage offsets each clipped fan triangle. With
+        // different front and back modes it picks the offset by the first triangle's mode for the
+        // whole draw (offset_first_tri), which is not replayed: such passes stay on lavapipe's path.
+        if (clipPoints && pass.mode == PolygonMode::Point && (!pass.depthBias || !p.perPrimitive)) {
             pass.clipPoints = true;
             const int cull = st.cull == CullMode::Front ? 1 : st.cull == CullMode::Back ? 2 : st.cull == CullMode::FrontAndBack ? 3 : 0;
             const int faces = (st.polygonFront == PolygonMode::Point ? 1 : 0) | (st.polygonBack == PolygonMode::Point ? 2 : 0);
-            pass.gsKey = {cull, faces, st.frontFace == FrontFace::CW ? 1 : 0, (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide) ? 1 : 0};
+            pass.gsKey = {cull, faces, st.frontFace == FrontFace::CW ? 1 : 0, (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide) ? 1 : 0,
+                          pass.depthBias ? 1 : 0};
+            if (pass.depthBias) {  // offset_first_tri: units * mrd * 2 in double (D24: mrd = 1 / (2^24 - 1)), then float
+                p.uniforms.viewportDepth.z = float(double(st.polygonOffsetUnits) * (1.0 / double((1 << 24) - 1)) * 2.0);
+                p.uniforms.viewportDepth.w = st.polygonOffsetFactor;
+            }
+            pass.depthBias = false;  // the geometry shader offsets the points
             pass.cull = CullMode::None;  // the geometry shader culls (a point has no facing)
             // The points are placed through a Vulkan viewport covering the target with a margin
             // wider than a point, at w = 1 and depth range [0, 1] (ff_clip_points.geom).

@@ -72,7 +72,7 @@ struct RasterPass {
     // shaders/ff_clip_points.geom (Mesa's clip, cull, twoside, flatshade and unfilled stages), drawn
     // under DrawPlan::clipPointsViewport with clip z in [0, w]. gsKey: its specialisation constants.
     bool clipPoints = false;
-    std::array<std::int32_t, 4> gsKey{};    // FF_SPEC_GS_CULL, _FACES, _FRONT_CCW, _TWO_SIDE
+    std::array<std::int32_t, 5> gsKey{};    // FF_SPEC_GS_CULL, _FACES, _FRONT_CCW, _TWO_SIDE, _OFFSET
     float lineWidth = 1.0f;                 // the rasterised line width (1 unless lines are drawn)
     unsigned variant = 0;                   // FF_VARIANT_* bits: which shader modules
     FFKey key{};                            // specialisation constants

@@ -48,6 +48,7 @@
 #define FF_SPEC_GS_FACES 41         // the faces whose polygon mode is GL_POINT in this pass: bit 0 front, bit 1 back
 #define FF_SPEC_GS_FRONT_CCW 42     // gallium's front_ccw (window y down): glFrontFace(GL_CW)
 #define FF_SPEC_GS_TWO_SIDE 43      // the twoside stage runs (lighting with two-sided lighting)
+#define FF_SPEC_GS_OFFSET 44        // the offset stage offsets the points (GL_POLYGON_OFFSET_POINT, one mode for both faces)
 
 // Interface variants (which varyings exist), OR-ed; each is one compiled module of ff.vert/ff.frag
 // with the matching -D (shaders/CMakeLists.txt).
@@ -82,7 +83,7 @@
     V(mat4, texMatrix)        /* GL_TEXTURE matrix (Frame::textureMatrix like Mesa's stack) */      \
     V(vec4, viewport)         /* xy translate, zw scale: window = ndc * scale + translate */        \
     V(vec4, rasterViewport)   /* the same for the Vulkan viewport the draw is recorded with */      \
-    V(vec4, viewportDepth)    /* x: GL's window z scale, y: translate (Mesa's, from float near/far) */ \
+    V(vec4, viewportDepth)    /* x, y: GL's window z scale, translate; z, w: draw offset stage's units, scale */ \
     A(FFLight, lights, FF_MAX_LIGHTS) /* enabled lights, compacted, in GL index order */
 
 #endif
