@@ -214,12 +214,13 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     const bool readsColour = !(d.texture && d.texEnv == TexEnv::Replace) && (st.lighting || !d.mesh->colors.empty());
     p.rules.flat = st.shadeModel == ShadeModel::Flat && readsColour;
     p.rules.indexedPath = indexedPath;
-    // glPolygonMode(GL_POINT) of triangles that need clipping (any vertex outside the clip volume),
-    // or with another mode for the other face (a zero-area triangle takes the front mode in Mesa's
-    // unfilled stage, but is culled as a back face by lavapipe's front pass): Mesa's stages in a
-    // geometry shader, which needs the triangles in the draw module's order.
+    // glPolygonMode(GL_POINT) of triangles that need clipping (any vertex outside the clip volume):
+    // Mesa's stages in a geometry shader, which needs the triangles in the draw module's order.
+    // (Not yet for every draw with different front and back modes, where it would also give a
+    // zero-area triangle the front mode as Mesa's unfilled stage does: a fuzzed frame with
+    // glFrontFace(GL_CW) and a depth range then differed by one D24 step at a point.)
     const bool pointMode = polygons && (st.polygonFront == PolygonMode::Point || st.polygonBack == PolygonMode::Point);
-    const bool clipPoints = limits.clipPointsShader && pointMode && (p.perPrimitive || anyOutsideClipVolume(*d.mesh, p.uniforms));
+    const bool clipPoints = limits.clipPointsShader && pointMode && anyOutsideClipVolume(*d.mesh, p.uniforms);
     p.rules.asList = p.perPrimitive || clipPoints;
     if (mode == Prim::Quads || mode == Prim::QuadStrip) p.rules.pipelineChunks = pipelineChunks(*d.mesh, p.uniforms, indexedPath, unfilled);
 
