@@ -23,7 +23,8 @@
 //   unfilled      the polygon mode by det >= 0; a point at v0, v1, v2 when the triangle's edge
 //                 flag and the vertex's edge flag are both set.
 // The window coordinates of the original vertices are the vertex stage's (draw_llvm: fmuladd,
-// fused on this CPU), those of new vertices interp()'s (C, unfused). lavapipe maps the point this
+// fused on an FMA CPU as read from the source; the cases pass fused or not), those of new
+// vertices interp()'s (C, unfused). lavapipe maps the point this
 // stage emits through its own viewport (the C one of draw_pt_post_vs), which cannot reproduce a
 // fused result, so the point is emitted at w = 1 under a depth range [0, 1] with clip z in [0, w]
 // (the pipeline's depthClipControl is off): window z is then exactly GL's, and x, y land within
