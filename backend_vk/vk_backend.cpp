@@ -92,6 +92,7 @@ struct Recorded {
     const EdgeFlagGeometry* edges;  // non-null: a GL_LINE / GL_POINT pass over split polygons
     uint32_t offset;                // of the draw's FFUniforms
     VkDescriptorSet textureSet;
+    bool dynamicBias;               // the pipeline takes vkCmdSetDepthBias (depth bias enabled)
     float biasUnits, biasFactor;
     uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
     bool wideViewport;              // recorded under `viewport` instead of the frame's
@@ -496,6 +497,8 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
         const uint32_t offset = uint32_t(uniformStride * i);
         std::memcpy(static_cast<char*>(uniforms.mapped) + offset, &plan.uniforms, sizeof(plan.uniforms));
         const VkViewport wide{plan.viewport[0], plan.viewport[1], plan.viewport[2], plan.viewport[3], plan.viewport[4], plan.viewport[5]};
+        const float* cp = plan.clipPointsViewport;
+        const VkViewport clipPointsViewport{cp[0], cp[1], cp[2], cp[3], cp[4], cp[5]};
         std::vector<Recorded> passes;
         for (const core::ff::RasterPass& pass : plan.passes) {
             const EdgeFlagGeometry* edges = nullptr;
@@ -508,9 +511,11 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
                 p.key[core::ff::kSpecEdgePass] = 0;
             }
             VkPipeline pipeline = VK_NULL_HANDLE;
-            LOCKSTEP_TRY(pipes.get(pipelineKey(plan, p, d, list->second.topology), pipeline));
-            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, pass.depthBias ? d.state.polygonOffsetUnits : 0.0f,
-                              pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport, wide});
+            const PipelineKey key = pipelineKey(plan, p, d, list->second.topology);
+            LOCKSTEP_TRY(pipes.get(key, pipeline));
+            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, key.depthBias, pass.depthBias ? d.state.polygonOffsetUnits : 0.0f,
+                              pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport || pass.clipPoints,
+                              pass.clipPoints ? clipPointsViewport : wide});
         }
         if (plan.perPrimitive && passes.size() > 1) {
             for (uint32_t t = 0; t + 3 <= uint32_t(list->second.indices.size()); t += 3)
@@ -552,7 +557,7 @@ Status VkBackend::Impl::record(const core::Frame& frame, const std::vector<Recor
             vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline);
             bound = r.pipeline;
         }
-        if (r.biasUnits != 0.0f || r.biasFactor != 0.0f || d.state.polygonOffsetFill || d.state.polygonOffsetLine || d.state.polygonOffsetPoint)
+        if (r.dynamicBias)  // (only then: setting state a pipeline does not declare dynamic is invalid, VUID-vkCmdDrawIndexed-None-02859)
             // glPolygonOffset(factor, units): constant = units (lavapipe and llvmpipe scale units by
             // the same depth-format rule), slope = factor.
             vk.CmdSetDepthBias(cmd, r.biasUnits, 0.0f, r.biasFactor);

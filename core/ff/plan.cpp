@@ -214,7 +214,14 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     const bool readsColour = !(d.texture && d.texEnv == TexEnv::Replace) && (st.lighting || !d.mesh->colors.empty());
     p.rules.flat = st.shadeModel == ShadeModel::Flat && readsColour;
     p.rules.indexedPath = indexedPath;
-    p.rules.asList = p.perPrimitive;
+    // glPolygonMode(GL_POINT) of triangles that need clipping (any vertex outside the clip volume):
+    // Mesa's stages in a geometry shader, which needs the triangles in the draw module's order.
+    // (Not yet for every draw with different front and back modes, where it would also give a
+    // zero-area triangle the front mode as Mesa's unfilled stage does: a fuzzed frame with
+    // glFrontFace(GL_CW) and a depth range then differed by one D24 step at a point.)
+    const bool pointMode = polygons && (st.polygonFront == PolygonMode::Point || st.polygonBack == PolygonMode::Point);
+    const bool clipPoints = limits.clipPointsShader && pointMode && anyOutsideClipVolume(*d.mesh, p.uniforms);
+    p.rules.asList = p.perPrimitive || clipPoints;
     if (mode == Prim::Quads || mode == Prim::QuadStrip) p.rules.pipelineChunks = pipelineChunks(*d.mesh, p.uniforms, indexedPath, unfilled);
 
     if (!polygons || st.polygonFront == st.polygonBack) {
@@ -245,6 +252,31 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         pass.variant = variantFor(p.uniforms, d) | (pass.edgeFlags ? unsigned(FF_VARIANT_EDGE_FLAGS) : 0u);
         pass.key = keyFor(p.uniforms, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? ffLegacyPointSize(st.pointSize) : 0, polygons);
         if (pass.edgeFlags) pass.key[kSpecEdgePass] = pass.mode == PolygonMode::Line ? 1 : 2;
+        // Offset points: the draw module's offset stage offsets each clipped fan triangle. With
+        // different front and back modes it picks the offset by the first triangle's mode for the
+        // whole draw (offset_first_tri), which is not replayed: such passes stay on lavapipe's path.
+        if (clipPoints && pass.mode == PolygonMode::Point && (!pass.depthBias || !p.perPrimitive)) {
+            pass.clipPoints = true;
+            const int cull = st.cull == CullMode::Front ? 1 : st.cull == CullMode::Back ? 2 : st.cull == CullMode::FrontAndBack ? 3 : 0;
+            const int faces = (st.polygonFront == PolygonMode::Point ? 1 : 0) | (st.polygonBack == PolygonMode::Point ? 2 : 0);
+            pass.gsKey = {cull, faces, st.frontFace == FrontFace::CW ? 1 : 0, (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide) ? 1 : 0,
+                          pass.depthBias ? 1 : 0};
+            if (pass.depthBias) {  // offset_first_tri: units * mrd * 2 in double (D24: mrd = 1 / (2^24 - 1)), then float
+                p.uniforms.viewportDepth.z = float(double(st.polygonOffsetUnits) * (1.0 / double((1 << 24) - 1)) * 2.0);
+                p.uniforms.viewportDepth.w = st.polygonOffsetFactor;
+            }
+            pass.depthBias = false;  // the geometry shader offsets the points
+            pass.cull = CullMode::None;  // the geometry shader culls (a point has no facing)
+            // The points are placed through a Vulkan viewport covering the target with a margin
+            // wider than a point, at w = 1 and depth range [0, 1] (ff_clip_points.geom).
+            const float margin = float(ffLegacyPointSize(st.pointSize)) + 8.0f + 0.002f * float(std::max(frame.width, frame.height));
+            const float w[4] = {-margin, -margin, float(frame.width) + 2.0f * margin, float(frame.height) + 2.0f * margin};
+            std::copy(w, w + 4, p.clipPointsViewport);
+            p.clipPointsViewport[4] = 0.0f;
+            p.clipPointsViewport[5] = 1.0f;
+            const float hw = w[2] * 0.5f, hh = w[3] * 0.5f;  // lavapipe's get_viewport_xform
+            p.uniforms.rasterViewport = glm::vec4(hw + w[0], hh + w[1], hw, hh);
+        }
     }
     return p;
 }
