@@ -118,6 +118,13 @@ NOTES = {
         "buffers/clear_depth": "zink hands glClearDepth's double to Vulkan as a float VkClearDepthStencilValue, which lavapipe packs "
                                "into D24 one code away from Mesa's GL lrint(z * 0xffffff) (float(0.3) packs one code higher; "
                                "Lockstep-VK clears with the float nearest GL's code, backend_vk/vk_backend.cpp d24ClearDepth).",
+        "polygon/point_mode_clip_": "zink runs GL on lavapipe, whose draw module clips glPolygonMode(GL_POINT) triangles against its "
+                                    "guard band (point_tri_clip), so zink draws no point at the vertices a clip makes; Lockstep-VK "
+                                    "replays llvmpipe's exact-volume clip and unfilled stage (shaders/ff_clip_points.geom) and draws "
+                                    "them, as llvmpipe GL does (measured: at the worst pixel zink has the clear colour and Lockstep-VK "
+                                    "a point; where zink's depth is the nearer one (the lit case's size-3 points), the likely cause, "
+                                    "read from the source and not verified pixel by pixel, is the same guard band: zink keeps wide "
+                                    "points whose centres are outside the view volume, which llvmpipe clips by their centre).",
     },
     "softpipe": {
         "polygon/point_mode_clip_vertices": "the same pixel (3, 61) and value (10,10,10 over the clear) as llvmpipe's known failure in "
