@@ -40,15 +40,28 @@ gtest_discover_tests(lockstep_sweep_tests TEST_PREFIX "sweep." DISCOVERY_TIMEOUT
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/cli)
 set_tests_properties(cli PROPERTIES ENVIRONMENT "${_env}")
 
-# Conformance cases: one ctest entry per case file and GL driver (`lockstep conform FILE`).
+# Conformance cases: one ctest entry per case file and GL driver (`lockstep conform FILE`). The
+# sanitizer build (tests/sanitize/run.sh) runs the same cases as one entry per section folder and
+# driver (`lockstep conform DIR`): a conform process and its worker cost seconds to start under
+# ASan, and per file that was 61 % of the sanitized suite's time (docs/robustness.md).
 file(GLOB_RECURSE case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.json)
 list(FILTER case_files EXCLUDE REGEX "expectations\\.json$")
-foreach(f ${case_files})
+if(LOCKSTEP_SANITIZE)
+  set(case_sources)
+  foreach(f ${case_files})
+    get_filename_component(dir ${f} DIRECTORY)
+    list(APPEND case_sources ${dir})
+  endforeach()
+  list(REMOVE_DUPLICATES case_sources)
+else()
+  set(case_sources ${case_files})
+endif()
+foreach(f ${case_sources})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR}/cases ${f})
   string(REGEX REPLACE "\\.json$" "" rel ${rel})
   foreach(driver osmesa egl)
     add_test(NAME case.${driver}.${rel}
-             COMMAND lockstep conform --gl-driver ${driver} --expectations ${CMAKE_CURRENT_SOURCE_DIR}/cases/expectations.json ${f})
+             COMMAND lockstep conform --gl-driver ${driver} --jobs 1 --expectations ${CMAKE_CURRENT_SOURCE_DIR}/cases/expectations.json ${f})
     set_tests_properties(case.${driver}.${rel} PROPERTIES ENVIRONMENT "${_env}")
   endforeach()
 endforeach()

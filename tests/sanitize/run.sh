@@ -2,8 +2,10 @@
 # tests/sanitize/run.sh [BUILD_DIR] — the whole ctest suite built with -fsanitize=address,undefined
 # (`make test-sanitize`, run by .ci/run after `make test`; docs/robustness.md, "Sanitizers").
 #
-# Builds BUILD_DIR (default build-asan) with LOCKSTEP_SANITIZE=ON (RelWithDebInfo: -O2 -g,
-# -fno-omit-frame-pointer), LOCKSTEP_BENCH=OFF, and runs every ctest entry but the few listed in
+# Builds BUILD_DIR (default build-asan) with LOCKSTEP_SANITIZE=ON (-O0 -g1 -DNDEBUG: line tables for
+# the reports' stacks, asserts as in the normal build; -O0 compiles in a third of -O2's time and the
+# tests' time is the drivers', which are not instrumented), -fno-omit-frame-pointer, LOCKSTEP_BENCH=OFF,
+# and runs every ctest entry but the few listed in
 # tests/sanitize/excluded.txt (each with its reason). Zero sanitizer reports are required, by two
 # independent means:
 #   - every report makes the reporting process exit 86 at once (ASan, UBSan: halt_on_error; LSan at
@@ -28,7 +30,7 @@ export UBSAN_OPTIONS="$common:print_stacktrace=1"
 mkdir -p "$reports"
 rm -f "$reports"/report.*
 
-[ -f "$b/CMakeCache.txt" ] || cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLOCKSTEP_SANITIZE=ON -DLOCKSTEP_BENCH=OFF >/dev/null
+[ -f "$b/CMakeCache.txt" ] || cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O0 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O0 -g1 -DNDEBUG" -DLOCKSTEP_SANITIZE=ON -DLOCKSTEP_BENCH=OFF >/dev/null
 cmake --build "$b" -j"$jobs"
 built=$(date +%s)
 
