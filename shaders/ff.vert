@@ -147,6 +147,13 @@ vec3 normalize3(vec3 v) {  // DP3, RSQ, MUL
     return r;
 }
 
+// GL's vertex colour clamp as llvmpipe runs it: the draw module clamps the COLOR/BCOLOR outputs
+// (draw_llvm.c do_clamp_vertex_color, clamp_vertex_color on in compatibility GL) with
+// lp_build_clamp = max(min(a, 1), 0) on SSE/AVX minps/maxps, which return their second operand
+// when one is NaN: a NaN channel becomes 1, not 0 (a specular power that overflows to infinity
+// times a zero specular product gives one). lavapipe clamps nothing, so the shader does it.
+vec4 clampVertexColor(vec4 c) { return mix(clamp(c, 0.0, 1.0), vec4(1.0), isnan(c)); }
+
 vec4 lit(vec4 d) {  // OPCODE_LIT
     precise float w = max(min(d.w, 128.0), -128.0);
     precise float p = pow(max(d.y, 0.0), w);
@@ -354,8 +361,8 @@ void main() {
     if (kNumLights > 6) light(6, kKind6, n, eye, dots, col0, bfc0);
     if (kNumLights > 7) light(7, kKind7, n, eye, dots, col0, bfc0);
 
-    precise vec4 front = clamp(vec4(col0.rgb, alpha0), 0.0, 1.0);
-    precise vec4 back = kTwo ? clamp(vec4(bfc0.rgb, alpha1), 0.0, 1.0) : front;
+    precise vec4 front = clampVertexColor(vec4(col0.rgb, alpha0));
+    precise vec4 back = kTwo ? clampVertexColor(vec4(bfc0.rgb, alpha1)) : front;
     vFront = front;
 #ifdef FF_TWO_SIDE
     vBack = back;
