@@ -115,6 +115,8 @@ CAUSES = {
 # Case notes: facts measured or read for one case (or one kind) beyond its group.
 NOTES = {
     "zink": {
+        "lighting/nan_specular_clamps_to_one": "a NaN vertex colour (a specular power that overflows to infinity times a zero specular product): llvmpipe's draw module clamps it with SSE minps/maxps, max(min(a, 1), 0), which gives 1, and Lockstep-VK's ff.vert replays that (clampVertexColor); zink, which runs the colour clamp in its own shader on lavapipe, gives 0 (measured: "
+                                               "GL 0,0,0 against Lockstep-VK 255,255,255 at the worst pixel).",
         "buffers/clear_depth": "zink hands glClearDepth's double to Vulkan as a float VkClearDepthStencilValue, which lavapipe packs "
                                "into D24 one code away from Mesa's GL lrint(z * 0xffffff) (float(0.3) packs one code higher; "
                                "Lockstep-VK clears with the float nearest GL's code, backend_vk/vk_backend.cpp d24ClearDepth).",
@@ -127,12 +129,16 @@ NOTES = {
                                     "points whose centres are outside the view volume, which llvmpipe clips by their centre).",
     },
     "softpipe": {
+        "lighting/nan_specular_clamps_to_one": "a NaN vertex colour (a specular power that overflows to infinity times a zero specular product): llvmpipe's draw module clamps it with SSE minps/maxps, max(min(a, 1), 0), which gives 1, and Lockstep-VK's ff.vert replays that (clampVertexColor); softpipe's vertex path gives 0 (measured: GL 0,0,0 against Lockstep-VK 255,255,255 "
+                                               "at the worst pixel; where softpipe resolves the NaN was not traced in its source).",
         "polygon/point_mode_clip_vertices": "the same pixel (3, 61) and value (10,10,10 over the clear) as llvmpipe's known failure in "
                                             "tests/cases/expectations.json: Mesa's draw module, which softpipe shares with llvmpipe, clips "
                                             "point-mode triangles against the exact view volume and draws a point at a vertex the clip "
                                             "made; lavapipe clips against the guard band, so no such vertex lands in the window.",
     },
     "textbook": {
+        "lighting/nan_specular_clamps_to_one": "a NaN vertex colour (a specular power that overflows to infinity times a zero specular product): llvmpipe's draw module clamps it with SSE minps/maxps, max(min(a, 1), 0), which gives 1, and Lockstep-VK's ff.vert replays that (clampVertexColor); the textbook shader clamps with GLSL's clamp(), which gives 0 (measured: GL "
+                                               "255,255,255 against 0,0,0 at the worst pixel).",
         "lighting/spot_exponent": "a vertex of the plane lies on the spot cone's edge (cos angle = cos cutoff): one rounding of the "
                                   "textbook shader's dot(-VP, normalize(s)) puts it inside the cone where Mesa's program puts it outside, "
                                   "and the colour interpolated from it differs across the triangles that share it (docs/agreement.md).",
