@@ -517,11 +517,38 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
                               pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport || pass.clipPoints,
                               pass.clipPoints ? clipPointsViewport : wide});
         }
-        if (plan.perPrimitive && passes.size() > 1) {
-            for (uint32_t t = 0; t + 3 <= uint32_t(list->second.indices.size()); t += 3)
-                for (Recorded r : passes) { r.first = t; r.count = 3; recs.push_back(r); }
-        } else {
+        // Zero-area triangles (plan.zeroArea) go to their own pass, or nowhere; the other passes
+        // draw runs of the remaining triangles (one triangle at a time when passes interleave).
+        std::vector<std::uint8_t> zero;
+        if (plan.zeroArea) zero = core::ff::zeroAreaTriangles(*d.mesh, list->second.indices, plan.uniforms);
+        std::vector<Recorded> zeroPass;
+        for (std::size_t k = 0; k < plan.passes.size(); ++k)
+            if (plan.passes[k].zeroArea) {
+                if (!zero.empty()) zeroPass.push_back(passes[k]);
+                passes.erase(passes.begin() + std::ptrdiff_t(k));
+                break;
+            }
+        const uint32_t indexCount = uint32_t(list->second.indices.size());
+        const bool interleave = plan.perPrimitive && passes.size() > 1;
+        if (!interleave && zero.empty()) {
             recs.insert(recs.end(), passes.begin(), passes.end());
+        } else {
+            uint32_t run = 0;  // first index of the current run of triangles that are drawn by `passes`
+            auto flush = [&](uint32_t end) {
+                if (end > run)
+                    for (Recorded r : passes) { r.first = run; r.count = end - run; recs.push_back(r); }
+                run = end;
+            };
+            for (uint32_t t = 0; t + 3 <= indexCount; t += 3) {
+                if (!zero.empty() && zero[t / 3]) {
+                    flush(t);
+                    for (Recorded r : zeroPass) { r.first = t; r.count = 3; recs.push_back(r); }
+                    run = t + 3;
+                } else if (interleave) {
+                    flush(t + 3);
+                }
+            }
+            flush(indexCount - indexCount % 3);
         }
     }
     if (trace) trace->endNode();

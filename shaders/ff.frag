@@ -42,6 +42,9 @@ layout(location = 0) out vec4 outColor;
 layout(constant_id = FF_SPEC_CURRENT_COLOR) const bool kCurrentColor = false;  // lighting off, no colour array: Mesa reads glColor directly
 layout(constant_id = FF_SPEC_ALPHA_FUNC) const int kAlphaFunc = -1;     // -1: no alpha test, else core::CompareFunc
 layout(constant_id = FF_SPEC_TEX_ENV) const int kTexEnv = 0;         // FF_TEXTURED: 0 GL_MODULATE, 1 GL_REPLACE, 2 GL_DECAL
+// FF_TWO_SIDE: the front colour whatever gl_FrontFacing says. Mesa's twoside stage gives a
+// zero-area triangle the front colour, lavapipe's unfilled stage calls it back-facing (plan.cpp).
+layout(constant_id = FF_SPEC_FRONT_ONLY) const bool kFrontOnly = false;
 
 bool alphaPasses(int a, int ref, int func) {  // core::CompareFunc order
     switch (func) {
@@ -73,7 +76,7 @@ void main() {
     }
 #endif
 #ifdef FF_TWO_SIDE
-    vec4 c = gl_FrontFacing ? vFront : vBack;
+    vec4 c = (kFrontOnly || gl_FrontFacing) ? vFront : vBack;
 #else
     // ff_fragment_shader.cpp get_gl_Color: with lighting off and no per-vertex colours Mesa's
     // fragment program uses the current colour (a uniform), not the interpolated one. GL clamps

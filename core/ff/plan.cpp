@@ -3,6 +3,7 @@
 #include "core/ff/plan.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lockstep::core::ff {
 
@@ -12,9 +13,9 @@ const std::array<std::uint32_t, kSpecCount> kSpecIds = {
     FF_SPEC_KIND0 + 4, FF_SPEC_KIND0 + 5, FF_SPEC_KIND0 + 6, FF_SPEC_KIND0 + 7,
     FF_SPEC_EYE, FF_SPEC_TWO_SIDE, FF_SPEC_LOCAL_VIEWER, FF_SPEC_NORMALIZE, FF_SPEC_RESCALE,
     FF_SPEC_SHININESS_ZERO, FF_SPEC_VERTEX_COLOR, FF_SPEC_TEX_MATRIX, FF_SPEC_POINT_SIZE, FF_SPEC_POLYGON_POINTS,
-    FF_SPEC_CURRENT_COLOR, FF_SPEC_ALPHA_FUNC, FF_SPEC_TEX_ENV, FF_SPEC_EDGE_PASS,
+    FF_SPEC_CURRENT_COLOR, FF_SPEC_ALPHA_FUNC, FF_SPEC_TEX_ENV, FF_SPEC_EDGE_PASS, FF_SPEC_FRONT_ONLY,
 };
-static_assert(kSpecCount == 25 && kSpecEye == 11 && kSpecVertexCount == 21, "kSpecIds lists every slot in order");
+static_assert(kSpecCount == 26 && kSpecEye == 11 && kSpecVertexCount == 21, "kSpecIds lists every slot in order");
 
 std::string drawLabel(std::size_t index, const Draw& d) { return "draw " + std::to_string(index) + " '" + d.name + "'"; }
 
@@ -188,6 +189,22 @@ std::vector<bool> pipelineChunks(const Mesh& mesh, const FFUniforms& u, bool ind
     return chunks;
 }
 
+std::vector<std::uint8_t> zeroAreaTriangles(const Mesh& mesh, const std::vector<std::uint32_t>& list, const FFUniforms& u) {
+    std::vector<std::uint8_t> out;
+    auto usable = [&](std::uint32_t k) {
+        const glm::vec4 c = clipPosition(u, mesh.positions[k]);
+        return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w) && c.w > 0.0f && !outsideClipVolume(c);
+    };
+    for (std::size_t t = 0; t + 3 <= list.size(); t += 3) {
+        const glm::vec4 &a = mesh.positions[list[t]], &b = mesh.positions[list[t + 1]], &c = mesh.positions[list[t + 2]];
+        if (!(a == b || b == c || a == c)) continue;
+        if (!usable(list[t]) || !usable(list[t + 1]) || !usable(list[t + 2])) continue;
+        if (out.empty()) out.assign(list.size() / 3, 0);
+        out[t / 3] = 1;
+    }
+    return out;
+}
+
 DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& limits, int positionForm) {
     const Draw& d = frame.draws[index];
     const RenderState& st = d.state;
@@ -221,16 +238,38 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // glFrontFace(GL_CW) and a depth range then differed by one D24 step at a point.)
     const bool pointMode = polygons && (st.polygonFront == PolygonMode::Point || st.polygonBack == PolygonMode::Point);
     const bool clipPoints = limits.clipPointsShader && pointMode && anyOutsideClipVolume(*d.mesh, p.uniforms);
-    p.rules.asList = p.perPrimitive || clipPoints;
+    // Zero-area triangles of unfilled draws. Mesa's cull stage computes the determinant of every
+    // triangle (draw_pipe_cull.c) and passes one of zero area on unless back faces are culled; the
+    // unfilled stage then draws it in mode[det >= 0] = the back mode for gallium's front_ccw, which
+    // st/mesa sets for glFrontFace(GL_CW) (its window y points down), else the front mode; and the
+    // twoside stage gives it the front colour (det * sign < 0 is false). st/mesa first makes the
+    // modes one where a face is culled (st_atom_rasterizer.c). lavapipe sees a pass with one mode:
+    // its cull stage culls the triangle in a pass that culls back faces and keeps it in one that
+    // culls front faces, and its unfilled stage marks it back-facing (inject_front_face_info:
+    // det > 0 is false), so it would get the back mode and the back colour. Only triangles that have
+    // zero area whatever the arithmetic are told apart (two corners at one position, see
+    // zeroAreaTriangles); a collinear one is left to the arithmetic. Not with polygon offset (Mesa's
+    // offset stage divides by the zero determinant) nor with the clip-points geometry shader,
+    // which replays the stages itself.
+    const bool twoSideLit = (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide);
+    const bool backCulled = st.cull == CullMode::Back || st.cull == CullMode::FrontAndBack;
+    const PolygonMode zeroMode = st.frontFace == FrontFace::CW ? st.polygonBack : st.cull == CullMode::Front ? st.polygonBack : st.polygonFront;
+    const bool zeroOffset = (zeroMode == PolygonMode::Line && st.polygonOffsetLine) || (zeroMode == PolygonMode::Point && st.polygonOffsetPoint);
+    p.zeroArea = unfilled && (p.perPrimitive || twoSideLit) && !backCulled && !clipPoints && !zeroOffset;
+    p.rules.asList = p.perPrimitive || clipPoints || p.zeroArea;
     if (mode == Prim::Quads || mode == Prim::QuadStrip) p.rules.pipelineChunks = pipelineChunks(*d.mesh, p.uniforms, indexedPath, unfilled);
 
     if (!polygons || st.polygonFront == st.polygonBack) {
         p.passes.push_back({polygons ? st.polygonFront : PolygonMode::Fill, st.cull, ""});
     } else {
         const bool frontCulled = st.cull == CullMode::Front || st.cull == CullMode::FrontAndBack;
-        const bool backCulled = st.cull == CullMode::Back || st.cull == CullMode::FrontAndBack;
         if (!frontCulled) p.passes.push_back({st.polygonFront, CullMode::Back, " (front faces)"});
         if (!backCulled) p.passes.push_back({st.polygonBack, CullMode::Front, " (back faces)"});
+    }
+    if (p.zeroArea && zeroMode != PolygonMode::Fill) {
+        RasterPass z{zeroMode, CullMode::None, " (zero-area triangles)"};
+        z.zeroArea = true;
+        p.passes.push_back(z);
     }
     // Quads, quad strips and polygons are split into triangles whose diagonals carry GL's edge flags.
     const bool splitPolygons = mode == Prim::Quads || mode == Prim::QuadStrip || mode == Prim::Polygon;
@@ -252,6 +291,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         pass.variant = variantFor(p.uniforms, d) | (pass.edgeFlags ? unsigned(FF_VARIANT_EDGE_FLAGS) : 0u);
         pass.key = keyFor(p.uniforms, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? ffLegacyPointSize(st.pointSize) : 0, polygons);
         if (pass.edgeFlags) pass.key[kSpecEdgePass] = pass.mode == PolygonMode::Line ? 1 : 2;
+        if (pass.zeroArea && (pass.variant & FF_VARIANT_TWO_SIDE)) pass.key[kSpecFrontOnly] = 1;
         // Offset points: the draw module's offset stage offsets each clipped fan triangle. With
         // different front and back modes it picks the offset by the first triangle's mode for the
         // whole draw (offset_first_tri), which is not replayed: such passes stay on lavapipe's path.

@@ -54,7 +54,7 @@ enum SpecSlot : int {
     kSpecLocalViewer, kSpecNormalize, kSpecRescale, kSpecShininessZero, kSpecVertexColor, kSpecTexMatrix, kSpecPointSize,
     kSpecPolygonPoints,
     kSpecVertexCount,
-    kSpecCurrentColor = kSpecVertexCount, kSpecAlphaFunc, kSpecTexEnv, kSpecEdgePass,
+    kSpecCurrentColor = kSpecVertexCount, kSpecAlphaFunc, kSpecTexEnv, kSpecEdgePass, kSpecFrontOnly,
     kSpecCount
 };
 extern const std::array<std::uint32_t, kSpecCount> kSpecIds;
@@ -72,6 +72,9 @@ struct RasterPass {
     // shaders/ff_clip_points.geom (Mesa's clip, cull, twoside, flatshade and unfilled stages), drawn
     // under DrawPlan::clipPointsViewport with clip z in [0, w]. gsKey: its specialisation constants.
     bool clipPoints = false;
+    // Draws only the draw's zero-area triangles (DrawPlan::zeroArea), in the mode and with the
+    // colour Mesa gives them; every other pass of the draw leaves them out.
+    bool zeroArea = false;
     std::array<std::int32_t, 5> gsKey{};    // FF_SPEC_GS_CULL, _FACES, _FRONT_CCW, _TWO_SIDE, _OFFSET
     float lineWidth = 1.0f;                 // the rasterised line width (1 unless lines are drawn)
     unsigned variant = 0;                   // FF_VARIANT_* bits: which shader modules
@@ -83,6 +86,10 @@ struct DrawPlan {
     FFUniforms uniforms{};                  // the shaders' block (rasterViewport set when widened)
     SplitRules rules;                       // how its primitives are decomposed (core/ff/primitives.h)
     bool perPrimitive = false;              // record primitive by primitive, passes interleaved
+    // The triangles zeroAreaTriangles() finds are drawn by the RasterPass with zeroArea set, or not
+    // at all when there is none (GL draws them filled: nothing). Set only for unfilled draws where
+    // Mesa's rule for them differs from lavapipe's (see plan.cpp); the list is then a triangle list.
+    bool zeroArea = false;
     bool clipViewport = false;              // FF_CLIP_VIEWPORT module: clip distances at GL's volume
     bool wideViewport = false;              // rasterise under `viewport` instead of the frame's
     float viewport[6] = {0, 0, 0, 0, 0, 1}; // x, y, width, height, min depth, max depth
@@ -100,6 +107,12 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
 
 // Which chunks of a GL_QUADS / GL_QUAD_STRIP draw take llvmpipe's draw-module pipeline path.
 std::vector<bool> pipelineChunks(const Mesh& mesh, const FFUniforms& u, bool indexedPath, bool unfilled);
+
+// Per triangle of a triangle list (`list` from convertPrimitives with SplitRules::asList): 1 when
+// the triangle has zero area exactly on every implementation, two of its corners being one
+// position (so their window coordinates are the same floats), and needs no clipping (all three
+// corners finite and inside the clip volume, w > 0). Empty when no triangle is.
+std::vector<std::uint8_t> zeroAreaTriangles(const Mesh& mesh, const std::vector<std::uint32_t>& list, const FFUniforms& u);
 
 // A vertex's clip position as ff.vert computes gl_Position (MUL + 3 MAD by columns, unfused).
 glm::vec4 clipPosition(const FFUniforms& u, const glm::vec4& v);

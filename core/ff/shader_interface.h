@@ -24,7 +24,7 @@
 #define FF_LIGHT_SPOT 2             // cutoff != 180
 #define FF_LIGHT_ATTENUATED 4       // attenuation != (1, 0, 0)
 
-// Specialisation constant ids: Mesa's fixed-function program key (ff.vert 0..23, ff.frag 30..33).
+// Specialisation constant ids: Mesa's fixed-function program key (ff.vert 0..23, ff.frag 30..34).
 #define FF_SPEC_POSITION_FORM 0     // experiments only (LOCKSTEP_VK_POSITION_FORM)
 #define FF_SPEC_LIT 2               // GL_LIGHTING
 #define FF_SPEC_NUM_LIGHTS 3        // enabled lights, compacted
@@ -43,6 +43,7 @@
 #define FF_SPEC_ALPHA_FUNC 31       // -1: no alpha test, else core::CompareFunc
 #define FF_SPEC_TEX_ENV 32          // FF_TEXTURED: 0 GL_MODULATE, 1 GL_REPLACE, 2 GL_DECAL
 #define FF_SPEC_EDGE_PASS 33        // FF_EDGE_FLAGS: 1 GL_LINE, 2 GL_POINT pass over split polygons
+#define FF_SPEC_FRONT_ONLY 34       // FF_TWO_SIDE: the front colour whatever the facing (zero-area triangles, see core/ff/plan.cpp)
 // ff_clip_points.geom (glPolygonMode GL_POINT of triangles that need clipping; its point size is FF_SPEC_POINT_SIZE)
 #define FF_SPEC_GS_CULL 40          // GL's glCullFace: bit 0 front, bit 1 back (Mesa's cull stage)
 #define FF_SPEC_GS_FACES 41         // the faces whose polygon mode is GL_POINT in this pass: bit 0 front, bit 1 back

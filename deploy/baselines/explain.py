@@ -120,6 +120,12 @@ NOTES = {
         "buffers/clear_depth": "zink hands glClearDepth's double to Vulkan as a float VkClearDepthStencilValue, which lavapipe packs "
                                "into D24 one code away from Mesa's GL lrint(z * 0xffffff) (float(0.3) packs one code higher; "
                                "Lockstep-VK clears with the float nearest GL's code, backend_vk/vk_backend.cpp d24ClearDepth).",
+        "polygon/zero_area_triangles": "zink runs GL on lavapipe, whose draw module is given one polygon mode per pass and whose "
+                                       "unfilled stage calls a zero-area triangle back-facing (inject_front_face_info: det > 0 is "
+                                       "false), so zink draws such triangles with the back colour (and where zink's passes cull one "
+                                       "facing, in the back mode); llvmpipe GL, and Lockstep-VK after core/ff/plan.cpp's zero-area "
+                                       "pass, draw them in mode[det >= 0] with the front colour (measured: zink 46,5,5, the back "
+                                       "material, against 79,208,101 at the worst pixel).",
         "polygon/point_mode_clip_": "zink runs GL on lavapipe, whose draw module clips glPolygonMode(GL_POINT) triangles against its "
                                     "guard band (point_tri_clip), so zink draws no point at the vertices a clip makes; Lockstep-VK "
                                     "replays llvmpipe's exact-volume clip and unfilled stage (shaders/ff_clip_points.geom) and draws "
