@@ -20,7 +20,10 @@ struct Image {
 
 // Both backends store depth as 24-bit UNORM (GL: GL_DEPTH24_STENCIL8 read as GL_UNSIGNED_INT >> 8;
 // VK: D24_UNORM_S8_UINT copied as X8_D24) and convert it to float with this one function.
-inline float depthFromUnorm24(std::uint32_t z24) { return float(double(z24 & 0xFFFFFFu) / 16777215.0); }
+// The value is float(code / (2^24 - 1)) with the division in double; multiplying by the double
+// reciprocal gives the same float for every one of the 2^24 codes (tests/test_image.cpp checks them
+// all) and lets the compiler vectorise the conversion of a whole readback.
+inline float depthFromUnorm24(std::uint32_t z24) { return float(double(z24 & 0xFFFFFFu) * (1.0 / 16777215.0)); }
 
 // A w x h readback whose row 0 is the bottom (GL's window rows, and Vulkan memory with a positive
 // viewport height) into `out`, top row first: RGBA8 rows, and 32-bit depth words holding the 24-bit

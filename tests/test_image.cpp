@@ -91,6 +91,11 @@ TEST(Image, DepthFromUnorm24) {
     EXPECT_EQ(depthFromUnorm24(0), 0.0f);
     EXPECT_EQ(depthFromUnorm24(0xFFFFFF), 1.0f);
     EXPECT_EQ(depthFromUnorm24(0xFF000000u | 0x800000u), float(double(0x800000) / 16777215.0));
+    // The reciprocal multiply equals the double division for every code.
+    std::uint32_t differ = 0;
+    for (std::uint32_t z = 0; z < (1u << 24); ++z)
+        if (depthFromUnorm24(z) != float(double(z) / 16777215.0)) ++differ;
+    EXPECT_EQ(differ, 0u);
 }
 
 TEST(Image, PngRoundTripAndWholeOrNothing) {
