@@ -3,7 +3,7 @@ add_executable(lockstep main.cpp cmd_render.cpp cmd_list.cpp cmd_conform.cpp cmd
 target_link_libraries(lockstep PRIVATE lockstep_core lockstep_gl lockstep_vk CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB)
 target_compile_definitions(lockstep PRIVATE LOCKSTEP_VERSION="${PROJECT_VERSION}")
 install(TARGETS lockstep RUNTIME DESTINATION bin)
-target_sources(lockstep PRIVATE cmd_info.cpp cmd_anim.cpp)
+target_sources(lockstep PRIVATE cmd_info.cpp cmd_anim.cpp animation_run.cpp)
 target_sources(lockstep PRIVATE cmd_explain.cpp)
 # The viewer: window-free state (app/viewer, also linked by the tests) and the window (cmd_view.cpp).
 add_library(lockstep_viewer STATIC viewer/camera.cpp viewer/view_state.cpp viewer/script.cpp viewer/split.cpp)

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "app/animation_run.h"
 #include "app/commands.h"
 #include "backend_gl/gl_backend.h"
 #include "backend_vk/vk_backend.h"
@@ -21,14 +22,9 @@ namespace lockstep::app {
 namespace {
 
 struct AnimArgs {
-    std::string model = "desk-fan";
-    int frames = 60;
-    double fps = 30;
+    AnimationOptions run{"desk-fan", 60, 30, "512x512", "gl", "osmesa"};
     double start = 0;
     std::string out = "out/anim";
-    std::string size = "512x512";
-    std::string backend = "gl";
-    std::string glDriver = "osmesa";
 };
 
 int fail(int code, const std::string& msg) {
@@ -42,46 +38,30 @@ bool onPath(const char* tool) {
 }
 
 int run(const AnimArgs& a) {
-    int w = 0, h = 0, n = 0;
-    if (std::sscanf(a.size.c_str(), "%dx%d%n", &w, &h, &n) != 2 || n != int(a.size.size()) || w < 1 || h < 1 || w > 8192 || h > 8192)
-        return fail(kBadInput, "--size '" + a.size + "': expected WxH with 1..8192, e.g. 512x512");
-    if (a.frames < 1 || a.frames > 100000) return fail(kBadInput, "--frames " + std::to_string(a.frames) + ": expected 1..100000");
-    if (!(a.fps > 0 && a.fps <= 1000)) return fail(kBadInput, "--fps must be in (0, 1000]");
-    const bool wantGl = a.backend == "gl" || a.backend == "both", wantVk = a.backend == "vk" || a.backend == "both";
-    if (!wantGl && !wantVk) return fail(kBadInput, "--backend '" + a.backend + "': expected gl, vk or both");
-    backend_gl::GlDriver driver;
-    if (!backend_gl::parseGlDriver(a.glDriver, driver)) return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
-    core::Scene scene;
-    if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
+    if (a.run.frames < 1 || a.run.frames > 100000) return fail(kBadInput, "--frames " + std::to_string(a.run.frames) + ": expected 1..100000");
+    if (!(a.run.fps > 0 && a.run.fps <= 1000)) return fail(kBadInput, "--fps must be in (0, 1000]");
+    AnimationRun r;
+    if (const int rc = openAnimationRun("anim", a.run, r); rc != kOk) return rc;
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
     if (ec) return fail(kBadInput, "--out '" + a.out + "': cannot create folder (" + ec.message() + ")");
-
-    std::unique_ptr<backend_gl::GlBackend> gl;
-    std::unique_ptr<backend_vk::VkBackend> vk;
-    if (wantGl)
-        if (core::Status s = backend_gl::createGlBackend(driver, gl); !s) return fail(kFailure, "GL backend: " + s.message());
-    if (wantVk)
-        if (core::Status s = backend_vk::createVkBackend({}, vk); !s) return fail(kFailure, "Vulkan backend: " + s.message());
     std::size_t differing = 0;
-    for (int i = 0; i < a.frames; i++) {
-        const core::Frame frame = core::evaluate(scene, a.start + i / a.fps, {}, w, h);
+    for (int i = 0; i < a.run.frames; i++) {
+        const core::Frame frame = core::evaluate(r.scene, a.start + i / a.run.fps, {}, r.width, r.height);
         core::Image gi, vi;
-        if (gl)
-            if (core::Status s = gl->render(frame, gi); !s) return fail(kFailure, "GL, frame " + std::to_string(i) + ": " + s.message());
-        if (vk)
-            if (core::Status s = vk->render(frame, vi); !s) return fail(kFailure, "Vulkan, frame " + std::to_string(i) + ": " + s.message());
-        if (gl && vk && !core::compare(gi, vi, core::Tolerance{}).pass()) differing++;
+        bool differ = false;
+        if (core::Status s = r.render(frame, i, gi, vi, differ); !s) return fail(kFailure, s.message());
+        if (differ) differing++;
         char name[32];
         std::snprintf(name, sizeof name, "/frame-%04d.png", i);
-        if (core::Status s = core::writeColorPng(gl ? gi : vi, a.out + name); !s) return fail(kFailure, s.message());
+        if (core::Status s = core::writeColorPng(r.gl ? gi : vi, a.out + name); !s) return fail(kFailure, s.message());
     }
-    std::printf("wrote  %s/frame-0000.png .. frame-%04d.png (%d frames of %s at %g fps, %s)\n", a.out.c_str(), a.frames - 1, a.frames,
-                scene.name.c_str(), a.fps, a.backend.c_str());
-    if (gl && vk) std::printf("compare %zu of %d frames differ between GL and Vulkan\n", differing, a.frames);
+    std::printf("wrote  %s/frame-0000.png .. frame-%04d.png (%d frames of %s at %g fps, %s)\n", a.out.c_str(), a.run.frames - 1, a.run.frames,
+                r.scene.name.c_str(), a.run.fps, a.run.backend.c_str());
+    if (r.gl && r.vk) std::printf("compare %zu of %d frames differ between GL and Vulkan\n", differing, a.run.frames);
     if (onPath("ffmpeg")) {
         char rate[32];
-        std::snprintf(rate, sizeof rate, "%g", a.fps);
+        std::snprintf(rate, sizeof rate, "%g", a.run.fps);
         const std::string in = "'" + a.out + "/frame-%04d.png'";
         const std::string mp4 = "ffmpeg -loglevel error -y -framerate " + std::string(rate) + " -i " + in +
                                 " -c:v libx264 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + a.out + "/anim.mp4'";
@@ -102,14 +82,9 @@ int run(const AnimArgs& a) {
 void addAnim(CLI::App& app, int& result) {
     auto args = std::make_shared<AnimArgs>();
     CLI::App* cmd = app.add_subcommand("anim", "Render a model's animation as numbered PNGs (and MP4 + GIF when ffmpeg is installed)");
-    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`) or a .gltf/.glb/.3ds file")->capture_default_str();
-    cmd->add_option("--frames", args->frames, "number of frames")->capture_default_str();
-    cmd->add_option("--fps", args->fps, "frames per second of animation time")->capture_default_str();
+    addAnimationOptions(cmd, args->run, "gl, vk, or both (compared exactly; the PNGs are GL's)");
     cmd->add_option("--start", args->start, "animation time of the first frame, seconds")->capture_default_str();
     cmd->add_option("--out", args->out, "folder for frame-NNNN.png, anim.mp4, anim.gif")->capture_default_str();
-    cmd->add_option("--size", args->size, "frame size WxH")->capture_default_str();
-    cmd->add_option("--backend", args->backend, "gl, vk, or both (compared exactly; the PNGs are GL's)")->capture_default_str();
-    cmd->add_option("--gl-driver", args->glDriver, "osmesa, softpipe, egl or zink")->capture_default_str();
     cmd->callback([args, &result] { result = run(*args); });
 }
 

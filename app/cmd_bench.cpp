@@ -350,7 +350,7 @@ struct BenchArgs {
     std::vector<std::string> models, sweeps, workloads, configs, threads;
     int reps = 0, warmup = -1;
     double timeout = 300;
-    std::string doc, profile = "bench/perf-profile.md", from, child;
+    std::string doc, profile = "bench/perf-profile.md", notes = "bench/performance-notes.md", from, child;
     bool noPlots = false;
 };
 
@@ -504,7 +504,7 @@ int runParent(const BenchArgs& a) {
     }
     std::printf("wrote  %s/results.json (%.0f s)\n", a.out.c_str(), msSince(start) / 1000);
     if (!a.noPlots || !a.doc.empty()) {
-        if (core::Status s = bench::writeReport(results, a.out, a.doc, a.profile); !s) {
+        if (core::Status s = bench::writeReport(results, a.out, a.doc, a.profile, a.notes); !s) {
             std::fprintf(stderr, "%s\n", s.message().c_str());
             return kOutput;
         }
@@ -527,7 +527,7 @@ int runFrom(const BenchArgs& a) {
     results["reported_from"] = a.from;
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
-    if (core::Status s = bench::writeReport(results, a.out, a.doc, a.profile); !s) { std::fprintf(stderr, "%s\n", s.message().c_str()); return kOutput; }
+    if (core::Status s = bench::writeReport(results, a.out, a.doc, a.profile, a.notes); !s) { std::fprintf(stderr, "%s\n", s.message().c_str()); return kOutput; }
     return kOk;
 }
 
@@ -548,6 +548,7 @@ void addBench(CLI::App& app, int& result) {
     cmd->add_option("--timeout", a->timeout, "seconds a child may take for one answer before it is killed")->capture_default_str();
     cmd->add_option("--doc", a->doc, "also write this Markdown page (docs/performance.md) and its plots beside it in images/");
     cmd->add_option("--profile", a->profile, "Markdown file included as the profile section of --doc")->capture_default_str();
+    cmd->add_option("--notes", a->notes, "Markdown file included after the profile in --doc (what the profile teaches)")->capture_default_str();
     cmd->add_option("--from", a->from, "report a saved results.json again instead of measuring");
     cmd->add_flag("--no-plots", a->noPlots, "results.json only (no results.md, no gnuplot)");
     cmd->add_option("--child", a->child, "internal: run as the child process of one configuration")->group("");

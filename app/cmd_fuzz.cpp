@@ -231,11 +231,21 @@ int runJob(const FuzzArgs& a, int job, int jobs, Tally& t) {
     return kOk;
 }
 
-void printBar(double fraction, std::uint64_t frames, std::uint64_t found, double elapsed) {
-    const int width = 30, filled = int(std::clamp(fraction, 0.0, 1.0) * width);
-    std::fprintf(stderr, "\r[%s%s] %6llu frames, %llu found, %.0f s ", std::string(std::size_t(filled), '#').c_str(),
-                 std::string(std::size_t(width - filled), '-').c_str(), (unsigned long long)frames, (unsigned long long)found, elapsed);
-    std::fflush(stderr);
+// The progress bar on a terminal; into a log or a pipe, one line per tenth of the budget instead
+// (a `\r` bar would leave thousands of updates on one line). Returns the tenths printed so far.
+int printBar(double fraction, std::uint64_t frames, std::uint64_t found, double elapsed, int tenthsShown) {
+    fraction = std::clamp(fraction, 0.0, 1.0);
+    if (::isatty(2)) {
+        const int width = 30, filled = int(fraction * width);
+        std::fprintf(stderr, "\r[%s%s] %6llu frames, %llu found, %.0f s ", std::string(std::size_t(filled), '#').c_str(),
+                     std::string(std::size_t(width - filled), '-').c_str(), (unsigned long long)frames, (unsigned long long)found, elapsed);
+        std::fflush(stderr);
+        return tenthsShown;
+    }
+    const int tenths = int(fraction * 10.0);
+    if (tenths <= tenthsShown) return tenthsShown;
+    std::fprintf(stderr, "fuzz: %3d %%  %llu frames, %llu found, %.0f s\n", tenths * 10, (unsigned long long)frames, (unsigned long long)found, elapsed);
+    return tenths;
 }
 
 int summary(const FuzzArgs& a, const Tally& t, double elapsed) {
@@ -324,6 +334,7 @@ int run(const FuzzArgs& a) {
     }
     const auto start = Clock::now();
     const double budget = a.count ? 0 : (a.seconds > 0 ? a.seconds : 60.0);
+    int tenthsShown = 0;  // printBar's lines so far (not a terminal)
     std::vector<pid_t> children;
     for (int k = 0; k < a.jobs; k++) {
         std::filesystem::remove(a.out + "/job-" + std::to_string(k) + ".json", ec);
@@ -364,9 +375,9 @@ int run(const FuzzArgs& a) {
             if (in >> f >> d) { frames += f; found += d; }
         }
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-        printBar(a.count ? double(frames) / double(a.count) : elapsed / budget, frames, found, elapsed);
+        tenthsShown = printBar(a.count ? double(frames) / double(a.count) : elapsed / budget, frames, found, elapsed, tenthsShown);
     }
-    if (!a.quiet) std::fprintf(stderr, "\n");
+    if (!a.quiet && ::isatty(2)) std::fprintf(stderr, "\n");
     if (worst != kOk) { std::fprintf(stderr, "lockstep fuzz: a job failed (exit %d)\n", worst); return worst; }
     Tally t;
     for (int k = 0; k < a.jobs; k++) {

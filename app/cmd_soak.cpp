@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "app/animation_run.h"
 #include "app/commands.h"
 #include "backend_gl/gl_backend.h"
 #include "backend_vk/vk_backend.h"
@@ -35,12 +36,7 @@ namespace lockstep::app {
 namespace {
 
 struct SoakArgs {
-    std::string model = "desk-fan";
-    int frames = 3000;
-    double fps = 30;
-    std::string size = "128x128";
-    std::string backend = "both";
-    std::string glDriver = "osmesa";
+    AnimationOptions run{"desk-fan", 3000, 30, "128x128", "both", "osmesa"};
     int sample = 25;
     int warmup = -1;          // default: a tenth of the frames
     double maxGrowthMiB = 4;  // first-quarter max -> last-quarter max, after warm-up
@@ -70,37 +66,24 @@ long statusKiB(const char* name) {
 double mib(long kib) { return kib / 1024.0; }
 
 int run(const SoakArgs& a) {
-    int w = 0, h = 0, n = 0;
-    if (std::sscanf(a.size.c_str(), "%dx%d%n", &w, &h, &n) != 2 || n != int(a.size.size()) || w < 1 || h < 1 || w > 8192 || h > 8192)
-        return fail(kBadInput, "--size '" + a.size + "': expected WxH with 1..8192, e.g. 128x128");
-    if (a.frames < 8 || a.frames > 1000000) return fail(kBadInput, "--frames " + std::to_string(a.frames) + ": expected 8..1000000");
-    if (!(a.fps > 0 && a.fps <= 1000)) return fail(kBadInput, "--fps must be in (0, 1000]");
-    if (a.sample < 1 || a.sample > a.frames) return fail(kBadInput, "--sample " + std::to_string(a.sample) + ": expected 1..--frames");
-    const int warmup = a.warmup < 0 ? a.frames / 10 : a.warmup;
-    if (warmup >= a.frames) return fail(kBadInput, "--warmup " + std::to_string(warmup) + ": must be below --frames");
-    if ((a.frames - warmup) / a.sample < 8) return fail(kBadInput, "fewer than 8 samples after the warm-up: lower --sample or raise --frames");
+    const int frames = a.run.frames;
+    if (frames < 8 || frames > 1000000) return fail(kBadInput, "--frames " + std::to_string(frames) + ": expected 8..1000000");
+    if (!(a.run.fps > 0 && a.run.fps <= 1000)) return fail(kBadInput, "--fps must be in (0, 1000]");
+    if (a.sample < 1 || a.sample > frames) return fail(kBadInput, "--sample " + std::to_string(a.sample) + ": expected 1..--frames");
+    const int warmup = a.warmup < 0 ? frames / 10 : a.warmup;
+    if (warmup >= frames) return fail(kBadInput, "--warmup " + std::to_string(warmup) + ": must be below --frames");
+    if ((frames - warmup) / a.sample < 8) return fail(kBadInput, "fewer than 8 samples after the warm-up: lower --sample or raise --frames");
     if (!(a.maxGrowthMiB >= 0)) return fail(kBadInput, "--max-growth must be >= 0 (MiB)");
-    const bool wantGl = a.backend == "gl" || a.backend == "both", wantVk = a.backend == "vk" || a.backend == "both";
-    if (!wantGl && !wantVk) return fail(kBadInput, "--backend '" + a.backend + "': expected gl, vk or both");
-    backend_gl::GlDriver driver;
-    if (!backend_gl::parseGlDriver(a.glDriver, driver)) return fail(kBadInput, "--gl-driver '" + a.glDriver + "': expected osmesa, softpipe, egl or zink");
-    core::Scene scene;
-    if (core::Status s = core::io::loadModel(a.model, scene); !s) return fail(kBadInput, s.message());
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> log(nullptr, std::fclose);
     if (!a.log.empty()) {
         log.reset(std::fopen(a.log.c_str(), "w"));
         if (!log) return fail(kOutput, "--log '" + a.log + "': " + std::strerror(errno));
         std::fprintf(log.get(), "frame,rss_kib,heap_kib\n");
     }
-
-    std::unique_ptr<backend_gl::GlBackend> gl;
-    std::unique_ptr<backend_vk::VkBackend> vk;
-    if (wantGl)
-        if (core::Status s = backend_gl::createGlBackend(driver, gl); !s) return fail(kFailure, "GL backend: " + s.message());
-    if (wantVk)
-        if (core::Status s = backend_vk::createVkBackend({}, vk); !s) return fail(kFailure, "Vulkan backend: " + s.message());
+    AnimationRun r;
+    if (const int rc = openAnimationRun("soak", a.run, r); rc != kOk) return rc;
     std::printf("soak   %s: %d frames at %dx%d on %s (GL driver %s), %g fps of animation time; RSS every %d frames, warm-up %d frames\n",
-                scene.name.c_str(), a.frames, w, h, a.backend.c_str(), a.glDriver.c_str(), a.fps, a.sample, warmup);
+                r.scene.name.c_str(), frames, r.width, r.height, a.run.backend.c_str(), a.run.glDriver.c_str(), a.run.fps, a.sample, warmup);
     std::fflush(stdout);
 
     const char* hook = std::getenv("LOCKSTEP_SOAK_TEST_LEAK");
@@ -109,16 +92,14 @@ int run(const SoakArgs& a) {
     if (hookBytes) std::printf("hook   LOCKSTEP_SOAK_TEST_LEAK: keeping %zu KiB more after every frame\n", hookBytes / 1024);
     std::vector<Sample> samples;
     std::size_t differing = 0;
-    for (int i = 0; i < a.frames; i++) {
-        const core::Frame frame = core::evaluate(scene, i / a.fps, {}, w, h);
+    for (int i = 0; i < frames; i++) {
+        const core::Frame frame = core::evaluate(r.scene, i / a.run.fps, {}, r.width, r.height);
         core::Image gi, vi;
-        if (gl)
-            if (core::Status s = gl->render(frame, gi); !s) return fail(kFailure, "GL, frame " + std::to_string(i) + ": " + s.message());
-        if (vk)
-            if (core::Status s = vk->render(frame, vi); !s) return fail(kFailure, "Vulkan, frame " + std::to_string(i) + ": " + s.message());
-        if (gl && vk && !core::compare(gi, vi, core::Tolerance{}).pass()) differing++;
+        bool differ = false;
+        if (core::Status s = r.render(frame, i, gi, vi, differ); !s) return fail(kFailure, s.message());
+        if (differ) differing++;
         if (hookBytes) kept.emplace_back(hookBytes, static_cast<unsigned char>(i | 1));
-        if ((i + 1) % a.sample == 0 || i + 1 == a.frames) {
+        if ((i + 1) % a.sample == 0 || i + 1 == frames) {
             const struct mallinfo2 mi = ::mallinfo2();
             Sample s{i + 1, statusKiB("VmRSS"), long((mi.uordblks + mi.hblkhd) / 1024)};
             samples.push_back(s);
@@ -151,7 +132,7 @@ int run(const SoakArgs& a) {
     std::printf("heap   malloc in use: first quarter max %.1f MiB, last quarter max %.1f MiB (%+.2f MiB)\n", mib(firstHeap), mib(lastHeap),
                 mib(lastHeap - firstHeap));
     std::printf("peak   RSS %.1f MiB (VmHWM)\n", mib(peakKiB));
-    if (gl && vk) std::printf("compare %zu of %d frames differ between GL and Vulkan\n", differing, a.frames);
+    if (r.gl && r.vk) std::printf("compare %zu of %d frames differ between GL and Vulkan\n", differing, frames);
     std::printf("%s  RSS growth %+.2f MiB between the first and last quarter after warm-up (limit %.2f MiB)\n", flat ? "flat " : "GROWS", growth,
                 a.maxGrowthMiB);
     if (differing) return fail(kMismatch, std::to_string(differing) + " frames differ between GL and Vulkan");
@@ -168,12 +149,7 @@ int run(const SoakArgs& a) {
 void addSoak(CLI::App& app, int& result) {
     auto args = std::make_shared<SoakArgs>();
     CLI::App* cmd = app.add_subcommand("soak", "Render thousands of frames of an animated model in one process; resident memory must stay flat");
-    cmd->add_option("MODEL", args->model, "a built-in model (see `lockstep list`) or a .gltf/.glb/.3ds file")->capture_default_str();
-    cmd->add_option("--frames", args->frames, "number of frames")->capture_default_str();
-    cmd->add_option("--fps", args->fps, "frames per second of animation time")->capture_default_str();
-    cmd->add_option("--size", args->size, "frame size WxH")->capture_default_str();
-    cmd->add_option("--backend", args->backend, "gl, vk, or both (compared exactly)")->capture_default_str();
-    cmd->add_option("--gl-driver", args->glDriver, "osmesa, softpipe, egl or zink")->capture_default_str();
+    addAnimationOptions(cmd, args->run, "gl, vk, or both (compared exactly)");
     cmd->add_option("--sample", args->sample, "sample the resident set every N frames")->capture_default_str();
     cmd->add_option("--warmup", args->warmup, "frames not judged (default: a tenth of --frames)");
     cmd->add_option("--max-growth", args->maxGrowthMiB, "MiB the last quarter's peak RSS may exceed the first quarter's")->capture_default_str();

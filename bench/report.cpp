@@ -396,8 +396,10 @@ Split splitOf(const Index& ix, const std::string& c) {
 std::string splitTable(const Index& ix) {
     std::ostringstream o;
     o << "Sum over the models of each part's median (ms per tour of all models; medians of parts need not add up to the median of the whole). "
-         "issue/wait and copy/convert come from `Backend::lastTiming()`, which only backend_gl implements so far; VK shows draw and readback whole.\n\n"
-         "| configuration | models | evaluate | issue (GL calls) | wait (glFinish / fence) | draw (unsplit) | readback copy | readback convert | readback (unsplit) | minor faults per tour |\n"
+         "issue/wait and copy/convert come from `Backend::lastTiming()`: for GL issue is Lockstep's GL calls, wait glFinish, copy glReadPixels; for VK "
+         "issue is everything before the fence wait (checks, plans, caches, recording, vkQueueSubmit), wait the fence, copy the image-to-buffer copies; "
+         "convert is Lockstep's flip and depth conversion on both.\n\n"
+         "| configuration | models | evaluate | issue (GL calls / recording) | wait (glFinish / fence) | draw (unsplit) | readback copy | readback convert | readback (unsplit) | minor faults per tour |\n"
          "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const std::string& c : ix.configs) {
         const Split s = splitOf(ix, c);
@@ -575,7 +577,11 @@ std::string findings(const Json& r, const Index& ix) {
           << (g.wait > g.issue ? ": llvmpipe rasterises and shades in its threads when the scene is flushed, so most of draw() is the driver's work after Lockstep's calls have returned" : "")
           << ". Readback: glReadPixels " << ms(g.copy) << " ms, Lockstep's flip + depth conversion " << ms(g.convert) << " ms.\n";
     if (g.n && v.n) {
-        o << "- core::evaluate costs " << ms(v.eval) << " ms per tour of the models, " << fmt("%.1f", 100 * v.eval / std::max(1e-9, v.eval + v.draw)) << " % of VK's draw time.\n";
+        const double vDraw = v.split ? v.issue + v.wait : v.draw;
+        o << "- core::evaluate costs " << ms(v.eval) << " ms per tour of the models, " << fmt("%.1f", 100 * v.eval / std::max(1e-9, vDraw)) << " % of VK's draw time.\n";
+        if (v.split && vDraw > 0)
+            o << "- Lockstep-VK (`" << kVk << "`), summed over the models: checks, plans, caches, recording and vkQueueSubmit take " << ms(v.issue)
+              << " ms, the fence wait (lavapipe executing the command buffer) " << ms(v.wait) << " ms (" << fmt("%.0f", 100 * v.wait / vDraw) << " % of draw).\n";
         const double gr = g.split ? g.copy + g.convert : g.read, vr = v.split ? v.copy + v.convert : v.read;
         o << "- Readback per tour: GL " << ms(gr) << " ms, VK " << ms(vr) << " ms. Minor page faults per tour (draw + readback): GL " << fmt("%.0f", g.faults) << ", VK " << fmt("%.0f", v.faults) << ".\n";
     }
@@ -649,7 +655,7 @@ std::string headline(const Json& r, const Index& ix) {
 
 }  // namespace
 
-core::Status writeReport(const Json& results, const std::string& out, const std::string& doc, const std::string& profile) {
+core::Status writeReport(const Json& results, const std::string& out, const std::string& doc, const std::string& profile, const std::string& notes) {
     const Index ix = indexOf(results);
     std::vector<std::string> pngs;
     LOCKSTEP_TRY(writePlots(results, ix, out, pngs));
@@ -714,6 +720,7 @@ core::Status writeReport(const Json& results, const std::string& out, const std:
     const std::string prof = readAll(profile);
     d << "\n## Profile\n\n"
       << (prof.empty() ? "No profile file (" + profile + "): run `scripts/perf-profile.sh` first.\n" : prof);
+    if (const std::string n = notes.empty() ? std::string() : readAll(notes); !n.empty()) d << "\n" << n;
     d << "\n## Every workload\n\n" << allTable(results, ix);
     LOCKSTEP_TRY(core::writeFileWhole(doc, d.str()));
     std::printf("wrote  %s and %zu plots in %s\n", doc.c_str(), pngs.size(), (docDir / "images").string().c_str());

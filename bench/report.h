@@ -30,7 +30,8 @@ void analyse(Json& results);
 // Writes OUT/results.md and OUT/perf-*.png (gnuplot; its .dat and .gp files stay in OUT/plot/).
 // With `doc` non-empty also writes that Markdown file and copies the plots to
 // dirname(doc)/images/perf-*.png; `profile` (may be empty or missing) is a Markdown file included
-// as the profile section.
-core::Status writeReport(const Json& results, const std::string& out, const std::string& doc, const std::string& profile);
+// as the profile section, and `notes` (likewise) is included after it.
+core::Status writeReport(const Json& results, const std::string& out, const std::string& doc, const std::string& profile,
+                         const std::string& notes = "");
 
 }  // namespace lockstep::bench

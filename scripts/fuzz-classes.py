@@ -31,14 +31,50 @@ def polygon_modes(state):
     return p.get("front", "GL_FILL"), p.get("back", "GL_FILL")
 
 
+def triangles(mesh):
+    """The corner lists of an inline mesh's triangles (GL's decomposition; quads and polygons as fans)."""
+    pos = mesh.get("positions", [])
+    order = mesh.get("indices") or list(range(len(pos)))
+    mode = mesh.get("mode", "GL_TRIANGLES")
+    tris = []
+    if mode == "GL_TRIANGLES":
+        tris = [order[i:i + 3] for i in range(0, len(order) - 2, 3)]
+    elif mode == "GL_TRIANGLE_STRIP":
+        tris = [order[i:i + 3] for i in range(len(order) - 2)]
+    elif mode in ("GL_TRIANGLE_FAN", "GL_POLYGON"):
+        tris = [[order[0], order[i], order[i + 1]] for i in range(1, len(order) - 1)]
+    elif mode == "GL_QUADS":
+        for i in range(0, len(order) - 3, 4):
+            q = order[i:i + 4]
+            tris += [[q[0], q[1], q[2]], [q[0], q[2], q[3]]]
+    elif mode == "GL_QUAD_STRIP":
+        for i in range(0, len(order) - 3, 2):
+            tris += [[order[i], order[i + 1], order[i + 3]], [order[i], order[i + 3], order[i + 2]]]
+    return [[pos[k] if k < len(pos) else None for k in t] for t in tris]
+
+
+def has_zero_area(mesh):
+    """A triangle with two corners at one position (zero area whatever the arithmetic)."""
+    for a, b, c in triangles(mesh):
+        if a == b or b == c or a == c:
+            return True
+    return False
+
+
 def classify(doc):
     if "scene" in doc:
         return "model frame (not shrunk inline)"
     ns = nodes(doc)
     states = [n.get("state", {}) for n in ns]
     modes = [polygon_modes(s) for s in states]
+    unfilled = [m != ("GL_FILL", "GL_FILL") for m in modes]
+    # By what the shrunk case still has, most specific first (docs/agreement-fuzzing.md).
+    if any(u and "polygonOffset" in s for u, s in zip(unfilled, states)):
+        return "polygon offset in a draw with an unfilled mode"
+    if any(u and "mesh" in n and has_zero_area(n["mesh"]) for u, n in zip(unfilled, ns)):
+        return "zero-area triangles in an unfilled draw"
     if any("GL_POINT" in m for m in modes):
-        return "polygon-mode points at clip vertices"
+        return "polygon-mode points (clipped or degenerate triangles)"
     if any(f != b for f, b in modes):
         return "front/back polygon modes: primitive order"
     if any("polygonOffset" in s for s in states):
