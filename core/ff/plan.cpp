@@ -249,13 +249,14 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // det > 0 is false), so it would get the back mode and the back colour. Only triangles that have
     // zero area whatever the arithmetic are told apart (two corners at one position, see
     // zeroAreaTriangles); a collinear one is left to the arithmetic. Not with polygon offset (Mesa's
-    // offset stage divides by the zero determinant) nor with the clip-points geometry shader,
-    // which replays the stages itself.
+    // offset stage divides by the zero determinant). The clip-points geometry shader replays the
+    // stages itself, so its passes keep these triangles (it draws their points when their mode is
+    // GL_POINT) and the zero-area pass is only for the other modes.
     const bool twoSideLit = (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide);
     const bool backCulled = st.cull == CullMode::Back || st.cull == CullMode::FrontAndBack;
     const PolygonMode zeroMode = st.frontFace == FrontFace::CW ? st.polygonBack : st.cull == CullMode::Front ? st.polygonBack : st.polygonFront;
     const bool zeroOffset = (zeroMode == PolygonMode::Line && st.polygonOffsetLine) || (zeroMode == PolygonMode::Point && st.polygonOffsetPoint);
-    p.zeroArea = unfilled && (p.perPrimitive || twoSideLit) && !backCulled && !clipPoints && !zeroOffset;
+    p.zeroArea = unfilled && (p.perPrimitive || twoSideLit) && !backCulled && !zeroOffset;
     p.rules.asList = p.perPrimitive || clipPoints || p.zeroArea;
     if (mode == Prim::Quads || mode == Prim::QuadStrip) p.rules.pipelineChunks = pipelineChunks(*d.mesh, p.uniforms, indexedPath, unfilled);
 
@@ -266,7 +267,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         if (!frontCulled) p.passes.push_back({st.polygonFront, CullMode::Back, " (front faces)"});
         if (!backCulled) p.passes.push_back({st.polygonBack, CullMode::Front, " (back faces)"});
     }
-    if (p.zeroArea && zeroMode != PolygonMode::Fill) {
+    if (p.zeroArea && zeroMode != PolygonMode::Fill && !(clipPoints && zeroMode == PolygonMode::Point)) {
         RasterPass z{zeroMode, CullMode::None, " (zero-area triangles)"};
         z.zeroArea = true;
         p.passes.push_back(z);

@@ -86,9 +86,11 @@ struct DrawPlan {
     FFUniforms uniforms{};                  // the shaders' block (rasterViewport set when widened)
     SplitRules rules;                       // how its primitives are decomposed (core/ff/primitives.h)
     bool perPrimitive = false;              // record primitive by primitive, passes interleaved
-    // The triangles zeroAreaTriangles() finds are drawn by the RasterPass with zeroArea set, or not
-    // at all when there is none (GL draws them filled: nothing). Set only for unfilled draws where
-    // Mesa's rule for them differs from lavapipe's (see plan.cpp); the list is then a triangle list.
+    // The triangles zeroAreaTriangles() finds are drawn by the RasterPass with zeroArea set and by
+    // the clip-points passes (which replay Mesa's rule themselves), by no other pass; with no
+    // zero-area pass GL draws them filled (nothing) or as the geometry shader's points. Set only for
+    // unfilled draws where Mesa's rule differs from lavapipe's (see plan.cpp); the list is then a
+    // triangle list.
     bool zeroArea = false;
     bool clipViewport = false;              // FF_CLIP_VIEWPORT module: clip distances at GL's volume
     bool wideViewport = false;              // rasterise under `viewport` instead of the frame's
