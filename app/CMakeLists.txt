@@ -39,8 +39,8 @@ if(NOT LOCKSTEP_GIT_DESCRIBE)
   set(LOCKSTEP_GIT_DESCRIBE "unknown")
 endif()
 target_compile_definitions(lockstep PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Only the two files that print the commit get it, so that a new commit recompiles those and not all of app/.
-set_source_files_properties(cmd_bench.cpp cmd_conform.cpp PROPERTIES COMPILE_DEFINITIONS LOCKSTEP_GIT_DESCRIBE="${LOCKSTEP_GIT_DESCRIBE}")
+# Only the file that reads the commit (commitDescribe, its fallback) gets it, so that a new commit recompiles that one and not all of app/.
+set_source_files_properties(cmd_conform.cpp PROPERTIES COMPILE_DEFINITIONS LOCKSTEP_GIT_DESCRIBE="${LOCKSTEP_GIT_DESCRIBE}")
 target_sources(lockstep PRIVATE cmd_trace.cpp trace_format.cpp)
 # `lockstep bench`: child process per configuration, workloads and report (docs/bench.md).
 target_sources(lockstep PRIVATE cmd_bench.cpp ${PROJECT_SOURCE_DIR}/bench/workloads.cpp ${PROJECT_SOURCE_DIR}/bench/report.cpp)

@@ -46,9 +46,6 @@
 #include "core/image.h"
 #include "core/models.h"
 
-#ifndef LOCKSTEP_GIT_DESCRIBE
-#define LOCKSTEP_GIT_DESCRIBE "unknown"
-#endif
 
 namespace lockstep::app {
 namespace {
@@ -417,7 +414,7 @@ int runParent(const BenchArgs& a) {
     for (const char* k : {"GALLIUM_DRIVER", "MESA_LOADER_DRIVER_OVERRIDE", "LIBGL_ALWAYS_SOFTWARE", "VK_ICD_FILENAMES"})
         env[k] = std::getenv(k) ? std::getenv(k) : "";
 
-    Json results = {{"lockstep", LOCKSTEP_VERSION}, {"git", LOCKSTEP_GIT_DESCRIBE}, {"date", utcNow()}, {"quick", a.quick},
+    Json results = {{"lockstep", LOCKSTEP_VERSION}, {"git", commitDescribe()}, {"date", utcNow()}, {"quick", a.quick},
                     {"reps", reps}, {"warmup", warmup}, {"threads", threads}, {"env", env},
                     {"machine", {{"cpu", cpuModel()}, {"cpus", int(::sysconf(_SC_NPROCESSORS_ONLN))}, {"loadavg_start", readFirstLine("/proc/loadavg")}}},
                     {"configs", Json::array()}, {"workloads", Json::array()}, {"results", Json::array()}};

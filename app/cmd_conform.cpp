@@ -105,23 +105,6 @@ std::string nowUtc() {
     return b;
 }
 
-// `git describe` of the source tree the binary was built from, read now; the configure-time value
-// when the tree is not there (an installed binary, a container without .git).
-std::string commitDescribe() {
-    const std::string dir = LOCKSTEP_SOURCE_DIR;
-    if (!dir.empty() && std::filesystem::exists(dir + "/.git")) {
-        const std::string cmd = "git -C '" + dir + "' describe --always --dirty --tags 2>/dev/null";
-        if (std::FILE* p = ::popen(cmd.c_str(), "r")) {
-            char b[256] = {0};
-            const bool got = std::fgets(b, sizeof b, p) != nullptr;
-            ::pclose(p);
-            std::string s = got ? b : "";
-            while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-            if (!s.empty()) return s;
-        }
-    }
-    return LOCKSTEP_GIT_DESCRIBE;
-}
 
 std::string commandLine() {
     std::string text;
@@ -470,6 +453,24 @@ int runConform(ConformArgs a) {
 }
 
 }  // namespace
+
+// (app/commands.h) `git describe` of the source tree the binary was built from, read now; the configure-time value
+// when the tree is not there (an installed binary, a container without .git).
+std::string commitDescribe() {
+    const std::string dir = LOCKSTEP_SOURCE_DIR;
+    if (!dir.empty() && std::filesystem::exists(dir + "/.git")) {
+        const std::string cmd = "git -C '" + dir + "' describe --always --dirty --tags 2>/dev/null";
+        if (std::FILE* p = ::popen(cmd.c_str(), "r")) {
+            char b[256] = {0};
+            const bool got = std::fgets(b, sizeof b, p) != nullptr;
+            ::pclose(p);
+            std::string s = got ? b : "";
+            while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+            if (!s.empty()) return s;
+        }
+    }
+    return LOCKSTEP_GIT_DESCRIBE;
+}
 
 void addConform(CLI::App& app, int& result) {
     auto a = std::make_shared<ConformArgs>();

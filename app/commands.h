@@ -13,6 +13,10 @@ enum Exit { kOk = 0, kMismatch = 1, kBadInput = 2, kFailure = 3, kOutput = 4 };
 // built-in model, else "" (app/cmd_trace.cpp). render, view and trace take either.
 std::string caseFileFor(const std::string& source);
 
+// `git describe --always --dirty --tags` of the source tree, read when called (app/cmd_conform.cpp);
+// the configure-time value when the tree is not there. conform's and bench's reports name it.
+std::string commitDescribe();
+
 // Each registers its subcommand; the callback stores the exit code in `result`.
 void addRender(CLI::App& app, int& result);
 void addList(CLI::App& app, int& result);
