@@ -148,8 +148,8 @@ Status VkPipelines::create(Vk& vk, const VkContext& ctx, shaders::ShaderKind kin
     vk_ = &vk;
     ctx_ = &ctx;
     LOCKSTEP_TRY(createRenderPass());
-    kind_ = kind;
-    return createLayouts();
+    LOCKSTEP_TRY(createLayouts());
+    return createModules(kind);
 }
 
 // Clear colour + depth, store both, end in transfer-source layout (for the readback copies).
@@ -229,23 +229,23 @@ Status VkPipelines::createLayouts() {
     return {};
 }
 
-Status VkPipelines::modulesFor(const PipelineKey& key, unsigned fragVariant) {
+// Every interface variant of ff.vert and ff.frag, and the FF_CLIP_VIEWPORT ones of ff.vert.
+Status VkPipelines::createModules(shaders::ShaderKind kind) {
+    Vk& vk = *vk_;
     auto module = [&](shaders::SpirvBlob blob, VkShaderModule& out) -> Status {
-        if (out) return {};
         VkShaderModuleCreateInfo smi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         smi.codeSize = blob.bytes();
         smi.pCode = blob.words;
-        VK_TRY(vk_->CreateShaderModule(ctx_->device, &smi, nullptr, &out));
+        VK_TRY(vk.CreateShaderModule(ctx_->device, &smi, nullptr, &out));
         return {};
     };
-    if (key.clipViewport) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(key.variant % shaders::kFFClipVariantCount, kind_), vertClip_[key.variant % shaders::kFFClipVariantCount]));
-    else LOCKSTEP_TRY(module(shaders::ffVertSpirv(key.variant, kind_), vert_[key.variant]));
-    LOCKSTEP_TRY(module(shaders::ffFragSpirv(fragVariant), frag_[fragVariant]));
-    if (key.clipPoints) {
-        if (!ctx_->limits.clipPointsShader) return Status::error("backend_vk: a clip-points pipeline without geometry shaders");
-        const unsigned g = key.variant % shaders::kFFVariantCount;
-        LOCKSTEP_TRY(module(shaders::ffClipPointsGeomSpirv(g), geomClipPoints_[g]));
+    for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) {
+        LOCKSTEP_TRY(module(shaders::ffVertSpirv(v, kind), vert_[v]));
+        LOCKSTEP_TRY(module(shaders::ffFragSpirv(v), frag_[v]));
     }
+    for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v, kind), vertClip_[v]));
+    if (ctx_->limits.clipPointsShader)
+        for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffClipPointsGeomSpirv(v), geomClipPoints_[v]));
     return {};
 }
 
@@ -289,7 +289,6 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     VkSpecializationInfo fSpec{uint32_t(kSpecCount - kSpecVertexCount), fEntries, sizeof(FFKey), key.spec.data()};
     VkSpecializationInfo gSpec{6, gEntries, sizeof(gData), gData};
     const unsigned fragVariant = key.clipPoints ? (key.variant & ~unsigned(shaders::kFFVariantEdgeFlags)) : key.variant;
-    LOCKSTEP_TRY(modulesFor(key, fragVariant));
     VkPipelineShaderStageCreateInfo stages[3]{};
     stages[0].sType = stages[1].sType = stages[2].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -304,6 +303,7 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     stages[2].module = geomClipPoints_[key.variant % shaders::kFFVariantCount];
     stages[2].pName = "main";
     stages[2].pSpecializationInfo = &gSpec;
+    if (key.clipPoints && !stages[2].module) return Status::error("backend_vk: a clip-points pipeline without geometry shaders");
 
     VkVertexInputBindingDescription bindings[6] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
                                                    {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},

@@ -60,13 +60,10 @@ public:
 private:
     core::Status createRenderPass();
     core::Status createLayouts();
-    // The shader modules a pipeline of `key` uses, each created the first time a pipeline needs it
-    // (a frame without clipped point-mode triangles never creates a geometry shader module).
-    core::Status modulesFor(const PipelineKey& key, unsigned fragVariant);
+    core::Status createModules(shaders::ShaderKind kind);
 
     Vk* vk_ = nullptr;
     const VkContext* ctx_ = nullptr;
-    shaders::ShaderKind kind_ = shaders::ShaderKind::Exact;
     VkShaderModule vert_[shaders::kFFVariantCount] = {}, frag_[shaders::kFFVariantCount] = {};  // by variant bits
     VkShaderModule vertClip_[shaders::kFFClipVariantCount] = {};                              // FF_CLIP_VIEWPORT
     VkShaderModule geomClipPoints_[shaders::kFFVariantCount] = {};                            // ff_clip_points.geom (when supported)
