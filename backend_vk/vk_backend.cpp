@@ -97,6 +97,7 @@ struct Recorded {
     uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
     bool wideViewport;              // recorded under `viewport` instead of the frame's
     VkViewport viewport;
+    bool clipPoints = false;        // a clip-points pass (it also draws the draw's zero-area triangles)
 };
 
 struct VkBackend::Impl {
@@ -515,7 +516,7 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
             LOCKSTEP_TRY(pipes.get(key, pipeline));
             passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, key.depthBias, pass.depthBias ? d.state.polygonOffsetUnits : 0.0f,
                               pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport || pass.clipPoints,
-                              pass.clipPoints ? clipPointsViewport : wide});
+                              pass.clipPoints ? clipPointsViewport : wide, pass.clipPoints});
         }
         // Zero-area triangles (plan.zeroArea) go to their own pass and to the clip-points passes,
         // or nowhere; the other passes draw runs of the remaining triangles (one triangle at a time
@@ -523,12 +524,10 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
         std::vector<std::uint8_t> zero;
         if (plan.zeroArea) zero = core::ff::zeroAreaTriangles(*d.mesh, list->second.indices, plan.uniforms);
         std::vector<Recorded> zeroPass;
-        std::size_t zeroIndex = plan.passes.size();  // of the zero-area pass in plan.passes (passes[] lacks it)
         for (std::size_t k = 0; k < plan.passes.size(); ++k)
             if (plan.passes[k].zeroArea) {
                 if (!zero.empty()) zeroPass.push_back(passes[k]);
                 passes.erase(passes.begin() + std::ptrdiff_t(k));
-                zeroIndex = k;
                 break;
             }
         const uint32_t indexCount = uint32_t(list->second.indices.size());
@@ -545,8 +544,8 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
             for (uint32_t t = 0; t + 3 <= indexCount; t += 3) {
                 if (!zero.empty() && zero[t / 3]) {
                     flush(t);
-                    for (std::size_t k = 0; k < passes.size(); ++k)
-                        if (plan.passes[k + (k >= zeroIndex ? 1 : 0)].clipPoints) { Recorded r = passes[k]; r.first = t; r.count = 3; recs.push_back(r); }
+                    for (Recorded r : passes)
+                        if (r.clipPoints) { r.first = t; r.count = 3; recs.push_back(r); }
                     for (Recorded r : zeroPass) { r.first = t; r.count = 3; recs.push_back(r); }
                     run = t + 3;
                 } else if (interleave) {

@@ -20,7 +20,7 @@ GROUPS = [  # (group, test on (symbol, dso)); the first that matches
     ("vertex shader (JIT)", lambda s, d: s == "@jit-vs"),
     ("other JIT", lambda s, d: s.startswith("@jit")),
     ("rasteriser: depth/colour clears", lambda s, d: s.startswith(("lp_rast_clear", "util_fill", "util_format_z24"))),
-    ("rasteriser: triangles, quads, tiles", lambda s, d: s.startswith(("lp_rast_", "rasterize_", "lp_linear", "lp_rast"))),
+    ("rasteriser: triangles, quads, tiles", lambda s, d: s.startswith(("lp_rast", "rasterize_", "lp_linear"))),
     ("set-up and binning", lambda s, d: s.startswith(("lp_setup", "lp_scene", "do_triangle", "triangle_", "lp_bin", "setup_", "try_setup"))),
     ("draw module (C)", lambda s, d: s.startswith(("draw_", "vsplit_", "fetch_", "emit", "llvm_pipeline", "llvm_middle", "pipeline_", "vcache", "clip_", "cull_", "unfilled_", "do_clip"))),
     ("lavapipe command processing", lambda s, d: s.startswith(("lvp_", "handle_", "vk_", "emit_state", "emit_compute"))),

@@ -254,7 +254,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // GL_POINT) and the zero-area pass is only for the other modes.
     const bool twoSideLit = (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide);
     const bool backCulled = st.cull == CullMode::Back || st.cull == CullMode::FrontAndBack;
-    const PolygonMode zeroMode = st.frontFace == FrontFace::CW ? st.polygonBack : st.cull == CullMode::Front ? st.polygonBack : st.polygonFront;
+    const PolygonMode zeroMode = st.frontFace == FrontFace::CW || st.cull == CullMode::Front ? st.polygonBack : st.polygonFront;
     const bool zeroOffset = (zeroMode == PolygonMode::Line && st.polygonOffsetLine) || (zeroMode == PolygonMode::Point && st.polygonOffsetPoint);
     p.zeroArea = unfilled && (p.perPrimitive || twoSideLit) && !backCulled && !zeroOffset;
     p.rules.asList = p.perPrimitive || clipPoints || p.zeroArea;
