@@ -125,6 +125,10 @@ std::string Vk::describe(const VkGraphicsPipelineCreateInfo* p) {
         out += r->frontFace == VK_FRONT_FACE_COUNTER_CLOCKWISE ? ", front CCW" : ", front CW";
         out += ", line width " + numf(r->lineWidth);
         if (r->depthBiasEnable) out += ", depth bias";
+        for (auto* n = static_cast<const VkBaseInStructure*>(r->pNext); n; n = n->pNext)
+            if (n->sType == VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT &&
+                reinterpret_cast<const VkPipelineRasterizationLineStateCreateInfoEXT*>(n)->stippledLineEnable)
+                out += ", line stipple";
     }
     if (const VkPipelineDepthStencilStateCreateInfo* d = p->pDepthStencilState)
         out += std::string(", depth test ") + (d->depthTestEnable ? "on" : "off") + ", depth write " + (d->depthWriteEnable ? "on" : "off") +

@@ -514,8 +514,7 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
             VkPipeline pipeline = VK_NULL_HANDLE;
             const PipelineKey key = pipelineKey(plan, p, d, list->second.topology);
             LOCKSTEP_TRY(pipes.get(key, pipeline));
-            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, key.depthBias, pass.depthBias ? d.state.polygonOffsetUnits : 0.0f,
-                              pass.depthBias ? d.state.polygonOffsetFactor : 0.0f, 0, UINT32_MAX, plan.wideViewport || pass.clipPoints,
+            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, key.depthBias, pass.biasUnits, pass.biasFactor, 0, UINT32_MAX, plan.wideViewport || pass.clipPoints,
                               pass.clipPoints ? clipPointsViewport : wide, pass.clipPoints});
         }
         // Zero-area triangles (plan.zeroArea) go to their own pass and to the clip-points passes,

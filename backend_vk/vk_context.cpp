@@ -189,6 +189,9 @@ Status VkContext::checkDevice(Vk& vk) {
     // a geometry shader that writes gl_PointSize (shaders/ff_clip_points.geom); without them those
     // passes are drawn as before.
     limits.clipPointsShader = f2.features.geometryShader && f2.features.shaderTessellationAndGeometryPointSize;
+    // Optional: line stipple routes a fill pass through lavapipe's draw-module pipeline
+    // (RasterPass::perVertexOffset); without it such passes are offset by the triangle setup.
+    limits.perVertexOffset = lrF.stippledBresenhamLines == VK_TRUE;
     return {};
 }
 
@@ -210,6 +213,7 @@ Status VkContext::createDevice(Vk& vk) {
     pvOn.provokingVertexLast = VK_TRUE;
     dccOn.depthClipControl = VK_TRUE;
     lrOn.bresenhamLines = VK_TRUE;
+    lrOn.stippledBresenhamLines = limits.perVertexOffset ? VK_TRUE : VK_FALSE;
     pvOn.pNext = &dccOn;
     dccOn.pNext = &lrOn;
     VkPhysicalDeviceFeatures2 on{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};

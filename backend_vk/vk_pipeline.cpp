@@ -99,6 +99,15 @@ void fillFixedState(const PipelineKey& key, FixedState& s) {
 
     s.pv.provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
     s.line.lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT;
+    if (key.perVertexOffset) {
+        // llvmpipe hands a draw to its draw module's pipeline when line stipple is on
+        // (lp_state_rasterizer.c need_pipeline), and the draw module then offsets triangles in its
+        // offset stage, as GL's unfilled draws are. A pattern of all ones stipples nothing, and
+        // this pipeline draws no lines.
+        s.line.stippledLineEnable = VK_TRUE;
+        s.line.lineStippleFactor = 1;
+        s.line.lineStipplePattern = 0xFFFF;
+    }
     s.pv.pNext = &s.line;
     s.rs.pNext = &s.pv;
     s.rs.polygonMode = vkPolygonMode(key.polygonMode);
@@ -130,6 +139,7 @@ PipelineKey pipelineKey(const core::ff::DrawPlan& plan, const core::ff::RasterPa
     PipelineKey key{topology, pass.cull, st.frontFace, st.depthTest, st.depthMask, st.depthFunc, st.blend, st.blendSrc, st.blendDst,
                     pass.mode, pass.lineWidth, pass.depthBias, pass.variant, pass.key};
     key.clipViewport = plan.clipViewport;
+    key.perVertexOffset = pass.perVertexOffset;
     if (pass.clipPoints) {  // triangles in, points out: no polygon mode, culling or bias of Vulkan's
         key.clipPoints = true;
         key.gsSpec = pass.gsKey;

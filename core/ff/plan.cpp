@@ -158,6 +158,50 @@ void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, Dr
     p.viewport[5] = float(frame.depthFar);
 }
 
+// Which face the first triangle of `list` (GL's decomposition, in order) that reaches Mesa's offset
+// stage has. The draw module runs clip -> cull -> offset: a triangle wholly outside the view
+// volume, or clipped to nothing, never arrives. (Culling never decides: st/mesa gives a culled
+// face the other face's mode, so a draw whose faces differ in mode culls neither.) offset_first_tri
+// gives a zero-area triangle the mode of mode[det >= 0]: the front face for glFrontFace(GL_CCW),
+// the back face for GL_CW (st/mesa's flipped front_ccw, as for zeroAreaTriangles). A clipped
+// triangle's pieces keep its orientation, so its facing is read off the clipped polygon
+// (Sutherland-Hodgman in double at the view volume).
+enum class Face { None, Front, Back };
+Face firstFaceAtOffsetStage(const Mesh& mesh, const std::vector<std::uint32_t>& list, const FFUniforms& u, FrontFace frontFace) {
+    const Face zeroFace = frontFace == FrontFace::CW ? Face::Back : Face::Front;
+    std::vector<glm::dvec4> poly, next;
+    for (std::size_t t = 0; t + 3 <= list.size(); t += 3) {
+        const glm::vec4 &a = mesh.positions[list[t]], &b = mesh.positions[list[t + 1]], &c = mesh.positions[list[t + 2]];
+        poly.assign({glm::dvec4(clipPosition(u, a)), glm::dvec4(clipPosition(u, b)), glm::dvec4(clipPosition(u, c))});
+        bool finite = true;
+        for (const glm::dvec4& v : poly) finite = finite && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+        if (!finite) continue;  // not modelled: Mesa's comparisons with NaN
+        for (int plane = 0; plane < 6 && poly.size() >= 3; ++plane) {
+            const int axis = plane / 2;
+            const double sign = plane % 2 ? -1.0 : 1.0;
+            auto dist = [&](const glm::dvec4& v) { return v.w + sign * v[axis]; };
+            next.clear();
+            for (std::size_t k = 0; k < poly.size(); ++k) {
+                const glm::dvec4 &p0 = poly[k], &p1 = poly[(k + 1) % poly.size()];
+                const double d0 = dist(p0), d1 = dist(p1);
+                if (d0 >= 0.0) next.push_back(p0);
+                if ((d0 >= 0.0) != (d1 >= 0.0)) next.push_back(p0 + (p1 - p0) * (d0 / (d0 - d1)));
+            }
+            poly.swap(next);
+        }
+        if (poly.size() < 3) continue;  // clipped away
+        double area = 0.0;  // twice the signed area in NDC (GL's window orientation: y up)
+        const bool sameCorner = a == b || b == c || a == c;
+        for (std::size_t k = 1; !sameCorner && k + 1 < poly.size(); ++k) {
+            const glm::dvec2 p0 = glm::dvec2(poly[0]) / poly[0].w, p1 = glm::dvec2(poly[k]) / poly[k].w, p2 = glm::dvec2(poly[k + 1]) / poly[k + 1].w;
+            area += (p1.x - p0.x) * (p2.y - p0.y) - (p2.x - p0.x) * (p1.y - p0.y);
+        }
+        if (area == 0.0) return zeroFace;
+        return (area > 0.0) == (frontFace == FrontFace::CCW) ? Face::Front : Face::Back;
+    }
+    return Face::None;
+}
+
 }  // namespace
 
 glm::vec4 clipPosition(const FFUniforms& u, const glm::vec4& v) {
@@ -218,10 +262,17 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // path as a plain vertex stream, and non-indexed meshes use glDrawArrays.
     const bool indexedPath = !d.mesh->indices.empty() && d.submission != Submission::Immediate && d.submission != Submission::ArrayElement;
     const bool points = mode == Prim::Points, lines = isLineMode(mode), polygons = !points && !lines;
-    const bool unfilled = polygons && (st.polygonFront != PolygonMode::Fill || st.polygonBack != PolygonMode::Fill);
+    // The modes GL rasterises in: st/mesa gives a culled face the other face's mode
+    // (st_atom_rasterizer.c), so a draw with its unfilled face culled is a filled draw for llvmpipe.
+    const bool frontCulled = st.cull == CullMode::Front || st.cull == CullMode::FrontAndBack;
+    const bool backCulled = st.cull == CullMode::Back || st.cull == CullMode::FrontAndBack;
+    PolygonMode front = st.polygonFront, back = st.polygonBack;
+    if (frontCulled) front = back;
+    if (backCulled) back = front;
+    const bool unfilled = polygons && (front != PolygonMode::Fill || back != PolygonMode::Fill);
     // Different front and back modes: GL rasterises the primitives in order, each in its facing's
     // mode; one pipeline has one mode, so each primitive is recorded on its own.
-    p.perPrimitive = polygons && st.polygonFront != st.polygonBack;
+    p.perPrimitive = polygons && front != back;
     planViewport(frame, d, limits, p);
 
     // llvmpipe's glDrawArrays quad split looks at whether the fragment shader has a constant (flat)
@@ -236,7 +287,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // (Not yet for every draw with different front and back modes, where it would also give a
     // zero-area triangle the front mode as Mesa's unfilled stage does: a fuzzed frame with
     // glFrontFace(GL_CW) and a depth range then differed by one D24 step at a point.)
-    const bool pointMode = polygons && (st.polygonFront == PolygonMode::Point || st.polygonBack == PolygonMode::Point);
+    const bool pointMode = polygons && (front == PolygonMode::Point || back == PolygonMode::Point);
     const bool clipPoints = limits.clipPointsShader && pointMode && anyOutsideClipVolume(*d.mesh, p.uniforms);
     // Zero-area triangles of unfilled draws. Mesa's cull stage computes the determinant of every
     // triangle (draw_pipe_cull.c) and passes one of zero area on unless back faces are culled; the
@@ -248,24 +299,46 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // culls front faces, and its unfilled stage marks it back-facing (inject_front_face_info:
     // det > 0 is false), so it would get the back mode and the back colour. Only triangles that have
     // zero area whatever the arithmetic are told apart (two corners at one position, see
-    // zeroAreaTriangles); a collinear one is left to the arithmetic. Not with polygon offset (Mesa's
-    // offset stage divides by the zero determinant). The clip-points geometry shader replays the
+    // zeroAreaTriangles); a collinear one is left to the arithmetic. With any polygon offset enable
+    // on, the draw module's offset stage is in the pipeline of an unfilled draw, and it divides by
+    // the zero determinant whether the draw is offset or not (offset_tri with zero units and scale:
+    // 0 * inf), so such triangles get a NaN depth, which its SATURATE keeps; lavapipe's offset stage
+    // does the same in a pass with depth bias on, so the zero-area pass gets it. The clip-points geometry shader replays the
     // stages itself, so its passes keep these triangles (it draws their points when their mode is
     // GL_POINT) and the zero-area pass is only for the other modes.
     const bool twoSideLit = (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide);
-    const bool backCulled = st.cull == CullMode::Back || st.cull == CullMode::FrontAndBack;
-    const PolygonMode zeroMode = st.frontFace == FrontFace::CW || st.cull == CullMode::Front ? st.polygonBack : st.polygonFront;
-    const bool zeroOffset = (zeroMode == PolygonMode::Line && st.polygonOffsetLine) || (zeroMode == PolygonMode::Point && st.polygonOffsetPoint);
-    p.zeroArea = unfilled && (p.perPrimitive || twoSideLit) && !backCulled && !zeroOffset;
+    const bool anyOffset = st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint;
+    const PolygonMode zeroMode = st.frontFace == FrontFace::CW ? back : front;
+    p.zeroArea = unfilled && (p.perPrimitive || twoSideLit || anyOffset) && !backCulled;
     p.rules.asList = p.perPrimitive || clipPoints || p.zeroArea;
     if (mode == Prim::Quads || mode == Prim::QuadStrip) p.rules.pipelineChunks = pipelineChunks(*d.mesh, p.uniforms, indexedPath, unfilled);
 
-    if (!polygons || st.polygonFront == st.polygonBack) {
-        p.passes.push_back({polygons ? st.polygonFront : PolygonMode::Fill, st.cull, ""});
+    // Polygon offset. A filled draw is offset by llvmpipe's triangle setup, and llvmpipe (Mesa
+    // 22.3) offsets every triangle of it once any of the three enables is on: st/mesa hands it
+    // offset_units/scale whenever one is, and the setup applies them without looking at offset_tri.
+    // An unfilled draw is offset by the draw module's offset stage, per vertex, and that stage
+    // decides once per draw (offset_first_tri, reset by the draw_flush that ends each
+    // llvmpipe_draw_vbo): by the enable of the mode of the first triangle that reaches it, for
+    // every triangle of the draw, filled or not.
+    auto enabled = [&](PolygonMode m) {
+        return m == PolygonMode::Fill ? st.polygonOffsetFill : m == PolygonMode::Line ? st.polygonOffsetLine : st.polygonOffsetPoint;
+    };
+    bool offsetDraw = anyOffset;
+    if (unfilled) {
+        offsetDraw = enabled(front);
+        if (enabled(front) != enabled(back)) {
+            SplitRules order = p.rules;
+            order.asList = true;
+            const PrimitiveList list = convertPrimitives(*d.mesh, order);
+            offsetDraw = firstFaceAtOffsetStage(*d.mesh, list.indices, p.uniforms, st.frontFace) == Face::Back ? enabled(back) : enabled(front);
+        }
+    }
+
+    if (!polygons || front == back) {
+        p.passes.push_back({polygons ? front : PolygonMode::Fill, st.cull, ""});
     } else {
-        const bool frontCulled = st.cull == CullMode::Front || st.cull == CullMode::FrontAndBack;
-        if (!frontCulled) p.passes.push_back({st.polygonFront, CullMode::Back, " (front faces)"});
-        if (!backCulled) p.passes.push_back({st.polygonBack, CullMode::Front, " (back faces)"});
+        if (!frontCulled) p.passes.push_back({front, CullMode::Back, " (front faces)"});
+        if (!backCulled) p.passes.push_back({back, CullMode::Front, " (back faces)"});
     }
     if (p.zeroArea && zeroMode != PolygonMode::Fill && !(clipPoints && zeroMode == PolygonMode::Point)) {
         RasterPass z{zeroMode, CullMode::None, " (zero-area triangles)"};
@@ -274,17 +347,19 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     }
     // Quads, quad strips and polygons are split into triangles whose diagonals carry GL's edge flags.
     const bool splitPolygons = mode == Prim::Quads || mode == Prim::QuadStrip || mode == Prim::Polygon;
-    const bool anyOffset = st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint;
     for (RasterPass& pass : p.passes) {
         const bool pointRaster = points || (polygons && pass.mode == PolygonMode::Point);
         const bool lineRaster = lines || (polygons && pass.mode == PolygonMode::Line);
-        // GL offsets polygons only, by the mode they are rasterised in. But llvmpipe (Mesa 22.3)
-        // offsets every filled triangle of a draw that does not need the draw module's pipeline once
-        // any of the three enables is on: st/mesa hands it offset_units/scale whenever one is, and
-        // its triangle setup applies them without looking at offset_tri.
-        pass.depthBias = polygons && ((pass.mode == PolygonMode::Fill && (unfilled ? st.polygonOffsetFill : anyOffset)) ||
-                                      (pass.mode == PolygonMode::Line && st.polygonOffsetLine) ||
-                                      (pass.mode == PolygonMode::Point && st.polygonOffsetPoint));
+        // An unfilled draw that is not offset still has the offset stage in its pipeline, with zero
+        // units and scale: it leaves a vertex's depth alone (z + 0) except on a zero-area triangle
+        // (NaN, above). lavapipe's passes in GL_LINE / GL_POINT mode run the same stage when depth
+        // bias is on, so they get it with zero factors; a fill pass has nothing to draw there.
+        const bool stageOnly = unfilled && anyOffset && !offsetDraw && (pass.zeroArea || pass.mode != PolygonMode::Fill);
+        pass.depthBias = polygons && (offsetDraw || stageOnly);
+        pass.biasUnits = offsetDraw ? st.polygonOffsetUnits : 0.0f;
+        pass.biasFactor = offsetDraw ? st.polygonOffsetFactor : 0.0f;
+        // The filled triangles of an unfilled draw are offset per vertex, by the draw module.
+        pass.perVertexOffset = unfilled && pass.mode == PolygonMode::Fill && pass.depthBias && limits.perVertexOffset;
         // GL's edge flags: the diagonals of split quads and polygons are not drawn in GL_LINE and
         // GL_POINT modes (see ff.frag).
         pass.edgeFlags = polygons && pass.mode != PolygonMode::Fill && splitPolygons;
@@ -293,18 +368,17 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         pass.key = keyFor(p.uniforms, d, positionForm, !frame.textureMatrix.empty(), pointRaster ? ffLegacyPointSize(st.pointSize) : 0, polygons);
         if (pass.edgeFlags) pass.key[kSpecEdgePass] = pass.mode == PolygonMode::Line ? 1 : 2;
         if (pass.zeroArea && (pass.variant & FF_VARIANT_TWO_SIDE)) pass.key[kSpecFrontOnly] = 1;
-        // Offset points: the draw module's offset stage offsets each clipped fan triangle. With
-        // different front and back modes it picks the offset by the first triangle's mode for the
-        // whole draw (offset_first_tri), which is not replayed: such passes stay on lavapipe's path.
-        if (clipPoints && pass.mode == PolygonMode::Point && (!pass.depthBias || !p.perPrimitive)) {
+        // Offset points: the draw module's offset stage offsets each clipped fan triangle; whether
+        // it does is offsetDraw (the first triangle's rule, above).
+        if (clipPoints && pass.mode == PolygonMode::Point) {
             pass.clipPoints = true;
             const int cull = st.cull == CullMode::Front ? 1 : st.cull == CullMode::Back ? 2 : st.cull == CullMode::FrontAndBack ? 3 : 0;
-            const int faces = (st.polygonFront == PolygonMode::Point ? 1 : 0) | (st.polygonBack == PolygonMode::Point ? 2 : 0);
+            const int faces = (front == PolygonMode::Point ? 1 : 0) | (back == PolygonMode::Point ? 2 : 0);
             pass.gsKey = {cull, faces, st.frontFace == FrontFace::CW ? 1 : 0, (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide) ? 1 : 0,
                           pass.depthBias ? 1 : 0};
-            if (pass.depthBias) {  // offset_first_tri: units * mrd * 2 in double (D24: mrd = 1 / (2^24 - 1)), then float
-                p.uniforms.viewportDepth.z = float(double(st.polygonOffsetUnits) * (1.0 / double((1 << 24) - 1)) * 2.0);
-                p.uniforms.viewportDepth.w = st.polygonOffsetFactor;
+            if (pass.depthBias) {  // offset_first_tri: units * mrd * 2 in double (D24: mrd = 1 / (2^24 - 1)), then float; or the stage alone
+                p.uniforms.viewportDepth.z = float(double(pass.biasUnits) * (1.0 / double((1 << 24) - 1)) * 2.0);
+                p.uniforms.viewportDepth.w = pass.biasFactor;
             }
             pass.depthBias = false;  // the geometry shader offsets the points
             pass.cull = CullMode::None;  // the geometry shader culls (a point has no facing)

@@ -44,6 +44,7 @@ struct DeviceLimits {
     float maxViewport[2] = {0.0f, 0.0f};     // maxViewportDimensions
     float viewportBounds[2] = {0.0f, 0.0f};  // viewportBoundsRange
     bool clipPointsShader = false;           // geometryShader + its gl_PointSize: RasterPass::clipPoints possible
+    bool perVertexOffset = false;            // stippledBresenhamLines: RasterPass::perVertexOffset possible
 };
 
 // --- Mesa's fixed-function program key, as the shaders' specialisation constants ---
@@ -66,7 +67,14 @@ struct RasterPass {
     PolygonMode mode = PolygonMode::Fill;   // Fill for point and line primitives
     CullMode cull = CullMode::None;
     const char* name = "";                  // "", " (front faces)", " (back faces)"
-    bool depthBias = false;                 // polygon offset (the draw's glPolygonOffset) applies: llvmpipe's rule, see plan.cpp
+    bool depthBias = false;                 // the pass is drawn with depth bias: llvmpipe's rules, see plan.cpp
+    float biasUnits = 0.0f, biasFactor = 0.0f;  // its constant and slope factors (glPolygonOffset's units and factor, or 0)
+    // The filled triangles of a draw with an unfilled mode and polygon offset: GL offsets them per
+    // vertex in the draw module's offset stage (float arithmetic on three vertices), not in
+    // llvmpipe's triangle setup as it does in filled draws. A Vulkan pipeline has no such switch;
+    // lavapipe takes its draw module's pipeline path (and the same offset stage) when line stipple
+    // is on, which changes nothing else for triangles (backend_vk).
+    bool perVertexOffset = false;
     bool edgeFlags = false;                 // GL_LINE / GL_POINT over split polygons: GL's edge flags
     // GL_POINT mode of a draw with a vertex outside the clip volume: the triangles go through
     // shaders/ff_clip_points.geom (Mesa's clip, cull, twoside, flatshade and unfilled stages), drawn
