@@ -12,6 +12,17 @@ using core::Status;
 
 namespace {
 
+// Whether llvmpipe's generated code fuses multiply-adds: gallivm gives LLVM "+fma" when the CPU
+// has it (lp_bld_misc.cpp), so the draw module's llvm.fmuladd in its viewport mapping is one
+// rounding there. The GS replays that (DeviceLimits::fusedViewport).
+bool cpuHasFma() {
+#if defined(__x86_64__) || defined(__i386__)
+    return __builtin_cpu_supports("fma");
+#else
+    return false;  // not measured on other CPUs: the unfused mapping
+#endif
+}
+
 // The device extensions GL semantics need (checked, then enabled).
 const char* const kRequired[] = {VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME,
                                  VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME};
@@ -188,7 +199,9 @@ Status VkContext::checkDevice(Vk& vk) {
     // Optional: glPolygonMode(GL_POINT) of triangles that need clipping replays Mesa's clipper in
     // a geometry shader that writes gl_PointSize (shaders/ff_clip_points.geom); without them those
     // passes are drawn as before.
-    limits.clipPointsShader = f2.features.geometryShader && f2.features.shaderTessellationAndGeometryPointSize;
+    // It replays the draw module's fused viewport mapping in double (shaderFloat64).
+    limits.fusedViewport = cpuHasFma();
+    limits.clipPointsShader = f2.features.geometryShader && f2.features.shaderTessellationAndGeometryPointSize && f2.features.shaderFloat64;
     // Optional: line stipple routes a fill pass through lavapipe's draw-module pipeline
     // (RasterPass::perVertexOffset); without it such passes are offset by the triangle setup.
     limits.perVertexOffset = lrF.stippledBresenhamLines == VK_TRUE;
@@ -224,6 +237,7 @@ Status VkContext::createDevice(Vk& vk) {
     on.features.shaderClipDistance = VK_TRUE;
     on.features.geometryShader = limits.clipPointsShader ? VK_TRUE : VK_FALSE;
     on.features.shaderTessellationAndGeometryPointSize = limits.clipPointsShader ? VK_TRUE : VK_FALSE;
+    on.features.shaderFloat64 = limits.clipPointsShader ? VK_TRUE : VK_FALSE;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     qci.queueFamilyIndex = queueFamily;

@@ -36,7 +36,7 @@ struct PipelineKey {
     core::ff::FFKey spec;
     bool clipViewport = false;  // ff.vert's FF_CLIP_VIEWPORT module (wide lines under a widened viewport)
     bool clipPoints = false;    // ff_clip_points.geom between the stages, clip z in [0, w] (RasterPass::clipPoints)
-    std::array<std::int32_t, 5> gsSpec{};  // its specialisation constants (RasterPass::gsKey)
+    std::array<std::int32_t, 6> gsSpec{};  // its specialisation constants (RasterPass::gsKey)
     bool perVertexOffset = false;  // RasterPass::perVertexOffset: line stipple on (all ones), so lavapipe offsets in its draw module
     auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec, clipViewport, clipPoints, gsSpec, perVertexOffset); }
     bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }

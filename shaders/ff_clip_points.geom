@@ -1,7 +1,7 @@
 #version 450
-// shaders/ff_clip_points.geom — glPolygonMode(GL_POINT) for triangles that need clipping: the
-// stages of Mesa 22.3's draw module that llvmpipe runs for them (draw_pipe_validate.c: clip ->
-// cull -> twoside -> flatshade -> unfilled), replayed per triangle in its float arithmetic.
+// shaders/ff_clip_points.geom — glPolygonMode(GL_POINT): the stages of Mesa 22.3's draw module that
+// llvmpipe runs for point-mode triangles (draw_pipe_validate.c: clip -> cull -> twoside -> offset ->
+// flatshade -> unfilled), replayed per triangle in its float arithmetic.
 //
 // GL clips a point-mode triangle at the exact view volume before its unfilled stage, and a vertex
 // made where an edge comes back into the volume takes the outside vertex's edge flag, so GL draws a
@@ -17,14 +17,16 @@
 //   emit_poly     the fan (inlist[i-1], inlist[i], inlist[0]) with edge_first / middle / last;
 //   cull_tri      det = ex * fy - ey * fx from window coordinates, det == 0 counts as back;
 //   twoside_tri   the back colour when det * sign < 0;
-//   offset_tri    GL_POLYGON_OFFSET_POINT: z += units * mrd * 2 + max(|dz/dx|, |dz/dy|) * factor
-//                 from this triangle's window coordinates, saturated (kOffset);
+//   offset_tri    z += units * mrd * 2 + max(|dz/dx|, |dz/dy|) * factor from this triangle's
+//                 window coordinates, saturated (kOffset: the stage runs; core decides the draw's
+//                 factors, zero when its first triangle's mode is not offset, and a zero-area
+//                 triangle's NaN is kept as Mesa keeps it);
 //   flatshade     every vertex takes the provoking vertex's colour (the original v2);
 //   unfilled      the polygon mode by det >= 0; a point at v0, v1, v2 when the triangle's edge
 //                 flag and the vertex's edge flag are both set.
 // The window coordinates of the original vertices are the vertex stage's (draw_llvm: fmuladd,
-// fused on an FMA CPU as read from the source; the cases pass fused or not), those of new
-// vertices interp()'s (C, unfused). lavapipe maps the point this
+// fused on an FMA CPU: viewportMad below; an unfused replay was one D24 step off in the offset
+// slope at some points), those of new vertices interp()'s (C, unfused). lavapipe maps the point this
 // stage emits through its own viewport (the C one of draw_pt_post_vs), which cannot reproduce a
 // fused result, so the point is emitted at w = 1 under a depth range [0, 1] with clip z in [0, w]
 // (the pipeline's depthClipControl is off): window z is then exactly GL's, and x, y land within
@@ -69,6 +71,7 @@ layout(constant_id = FF_SPEC_GS_FACES) const int kFaces = 3;
 layout(constant_id = FF_SPEC_GS_FRONT_CCW) const bool kFrontCCW = false;
 layout(constant_id = FF_SPEC_GS_TWO_SIDE) const bool kTwoSideStage = false;
 layout(constant_id = FF_SPEC_GS_OFFSET) const bool kOffset = false;
+layout(constant_id = FF_SPEC_GS_FUSED) const bool kFusedViewport = false;
 
 // At most 3 + 6 vertices after six planes; the pool holds the 3 originals and 2 per plane.
 const int kMaxList = 12;
@@ -143,6 +146,30 @@ void emitPoint(int v, float z, vec4 front) {
     EndPrimitive();
 }
 
+// The vertex stage's viewport mapping, a * b + c by lp_build_fmuladd: llvm.fmuladd, one rounding
+// where gallivm enables FMA (kFusedViewport), else a product and a sum. GLSL's fma() cannot give
+// the fused one here: llvmpipe lowers ffma to a multiply and an add (lower_ffma32). So it is done
+// in double: the product of two floats is exact, the sum is rounded to odd (TwoSum's error says
+// which way), and rounding that to float is the single rounding of a * b + c.
+float viewportMad(float a, float b, float c) {
+    if (!kFusedViewport) {
+        precise float p = a * b;
+        precise float r = p + c;
+        return r;
+    }
+    precise double p = double(a) * double(b);
+    precise double s = p + double(c);
+    precise double bb = s - p;
+    precise double err = (p - (s - bb)) + (double(c) - bb);
+    uvec2 bits = unpackDouble2x32(s);  // x: the low word
+    if (err != 0.0 && (bits.x & 1u) == 0u) {  // inexact and even: the odd neighbour on err's side
+        if ((err > 0.0) == (s > 0.0)) bits.x += 1u;  // away from zero (an even word has no carry)
+        else if (bits.x == 0u) { bits.x = 0xffffffffu; bits.y -= 1u; }
+        else bits.x -= 1u;
+    }
+    return float(packDouble2x32(bits));
+}
+
 // cull -> twoside -> flatshade -> unfilled for one triangle (v0, v1, v2) with header flags `flags`.
 void triangle(int v0, int v1, int v2, uint flags) {
     precise float ex = W[v0].x - W[v2].x, ey = W[v0].y - W[v2].y;
@@ -199,7 +226,8 @@ void main() {
         // the vertex stage's viewport mapping: x * (1 / w), then fmuladd with scale and translate
         precise float oow = 1.0 / P[i].w;
         precise vec3 s = P[i].xyz * oow;
-        W[i] = vec3(fma(s.x, u.viewport.z, u.viewport.x), fma(s.y, u.viewport.w, u.viewport.y), fma(s.z, u.viewportDepth.x, u.viewportDepth.y));
+        W[i] = vec3(viewportMad(s.x, u.viewport.z, u.viewport.x), viewportMad(s.y, u.viewport.w, u.viewport.y),
+                    viewportMad(s.z, u.viewportDepth.x, u.viewportDepth.y));
         F[i] = gFront[i];
 #ifdef FF_TWO_SIDE
         B[i] = gBack[i];

@@ -282,13 +282,15 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     const bool readsColour = !(d.texture && d.texEnv == TexEnv::Replace) && (st.lighting || !d.mesh->colors.empty());
     p.rules.flat = st.shadeModel == ShadeModel::Flat && readsColour;
     p.rules.indexedPath = indexedPath;
-    // glPolygonMode(GL_POINT) of triangles that need clipping (any vertex outside the clip volume):
-    // Mesa's stages in a geometry shader, which needs the triangles in the draw module's order.
-    // (Not yet for every draw with different front and back modes, where it would also give a
-    // zero-area triangle the front mode as Mesa's unfilled stage does: a fuzzed frame with
-    // glFrontFace(GL_CW) and a depth range then differed by one D24 step at a point.)
+    // glPolygonMode(GL_POINT): Mesa's clip, cull, twoside, offset and unfilled stages replayed in a
+    // geometry shader (shaders/ff_clip_points.geom), which needs the triangles in the draw module's
+    // order. lavapipe's own point passes miss the points GL draws at vertices made by clipping (it
+    // clips against its guard band), compute the offset slope from the positions ff.vert nudged
+    // for its point rules, and give zero-area triangles the back mode; the shader does none of
+    // that. (It was used only for draws that need clipping while its viewport mapping was not the
+    // draw module's fused one: one D24 step at some points.)
     const bool pointMode = polygons && (front == PolygonMode::Point || back == PolygonMode::Point);
-    const bool clipPoints = limits.clipPointsShader && pointMode && anyOutsideClipVolume(*d.mesh, p.uniforms);
+    const bool clipPoints = limits.clipPointsShader && pointMode;
     // Zero-area triangles of unfilled draws. Mesa's cull stage computes the determinant of every
     // triangle (draw_pipe_cull.c) and passes one of zero area on unless back faces are culled; the
     // unfilled stage then draws it in mode[det >= 0] = the back mode for gallium's front_ccw, which
@@ -375,7 +377,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
             const int cull = st.cull == CullMode::Front ? 1 : st.cull == CullMode::Back ? 2 : st.cull == CullMode::FrontAndBack ? 3 : 0;
             const int faces = (front == PolygonMode::Point ? 1 : 0) | (back == PolygonMode::Point ? 2 : 0);
             pass.gsKey = {cull, faces, st.frontFace == FrontFace::CW ? 1 : 0, (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide) ? 1 : 0,
-                          pass.depthBias ? 1 : 0};
+                          pass.depthBias ? 1 : 0, limits.fusedViewport ? 1 : 0};
             if (pass.depthBias) {  // offset_first_tri: units * mrd * 2 in double (D24: mrd = 1 / (2^24 - 1)), then float; or the stage alone
                 p.uniforms.viewportDepth.z = float(double(pass.biasUnits) * (1.0 / double((1 << 24) - 1)) * 2.0);
                 p.uniforms.viewportDepth.w = pass.biasFactor;

@@ -43,8 +43,11 @@ struct DeviceLimits {
     float minLineWidth = 1.0f, maxLineWidth = 1.0f;
     float maxViewport[2] = {0.0f, 0.0f};     // maxViewportDimensions
     float viewportBounds[2] = {0.0f, 0.0f};  // viewportBoundsRange
-    bool clipPointsShader = false;           // geometryShader + its gl_PointSize: RasterPass::clipPoints possible
+    bool clipPointsShader = false;           // geometryShader + its gl_PointSize + shaderFloat64: RasterPass::clipPoints possible
     bool perVertexOffset = false;            // stippledBresenhamLines: RasterPass::perVertexOffset possible
+    // The draw module's vertex stage maps to the viewport with llvm.fmuladd, which is one rounding
+    // where gallivm enables FMA (a CPU that has it): the clip-points geometry shader must do the same.
+    bool fusedViewport = false;
 };
 
 // --- Mesa's fixed-function program key, as the shaders' specialisation constants ---
@@ -76,14 +79,14 @@ struct RasterPass {
     // is on, which changes nothing else for triangles (backend_vk).
     bool perVertexOffset = false;
     bool edgeFlags = false;                 // GL_LINE / GL_POINT over split polygons: GL's edge flags
-    // GL_POINT mode of a draw with a vertex outside the clip volume: the triangles go through
+    // GL_POINT mode (where the device has the shader's features): the triangles go through
     // shaders/ff_clip_points.geom (Mesa's clip, cull, twoside, flatshade and unfilled stages), drawn
     // under DrawPlan::clipPointsViewport with clip z in [0, w]. gsKey: its specialisation constants.
     bool clipPoints = false;
     // Draws only the draw's zero-area triangles (DrawPlan::zeroArea), in the mode and with the
     // colour Mesa gives them; every other pass of the draw leaves them out.
     bool zeroArea = false;
-    std::array<std::int32_t, 5> gsKey{};    // FF_SPEC_GS_CULL, _FACES, _FRONT_CCW, _TWO_SIDE, _OFFSET
+    std::array<std::int32_t, 6> gsKey{};    // FF_SPEC_GS_CULL, _FACES, _FRONT_CCW, _TWO_SIDE, _OFFSET, _FUSED
     float lineWidth = 1.0f;                 // the rasterised line width (1 unless lines are drawn)
     unsigned variant = 0;                   // FF_VARIANT_* bits: which shader modules
     FFKey key{};                            // specialisation constants

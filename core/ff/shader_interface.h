@@ -49,7 +49,8 @@
 #define FF_SPEC_GS_FACES 41         // the faces whose polygon mode is GL_POINT in this pass: bit 0 front, bit 1 back
 #define FF_SPEC_GS_FRONT_CCW 42     // gallium's front_ccw (window y down): glFrontFace(GL_CW)
 #define FF_SPEC_GS_TWO_SIDE 43      // the twoside stage runs (lighting with two-sided lighting)
-#define FF_SPEC_GS_OFFSET 44        // the offset stage offsets the points (GL_POLYGON_OFFSET_POINT, one mode for both faces)
+#define FF_SPEC_GS_OFFSET 44        // the offset stage runs (any polygon offset enable; its factors in viewportDepth.zw)
+#define FF_SPEC_GS_FUSED 45         // the vertex stage's viewport mapping is one fused multiply-add (DeviceLimits::fusedViewport)
 
 // Interface variants (which varyings exist), OR-ed; each is one compiled module of ff.vert/ff.frag
 // with the matching -D (shaders/CMakeLists.txt).
