@@ -214,15 +214,20 @@ glm::vec4 clipPosition(const FFUniforms& u, const glm::vec4& v) {
 
 // llvmpipe's draw module (draw_pt_fetch_shade_pipeline_llvm.c) sends a chunk down its pipeline
 // path with an unfilled polygon mode, else when the chunk's vertices include one outside the clip
-// volume (the vertex shader's clip mask; no guard band). Only the non-indexed path is told apart:
-// an indexed draw splits quads along v1-v3 on both paths.
+// volume (the vertex shader's clip mask; no guard band). An indexed draw splits quads along v1-v3
+// on both paths, but its quad strips, like a plain stream's, come out of the pipeline path in the
+// decomposition's triangle order and out of the emit path in the setup's (primitives.cpp), which
+// differ where the two triangles of a folded quad overlap. For an indexed chunk the vertices are
+// the ones its indices name (vsplit's fetch of a segment; a draw whose index range is no longer
+// than its index count may be fetched as that whole range, run_linear_elts, which is not told
+// apart here).
 std::vector<bool> pipelineChunks(const Mesh& mesh, const FFUniforms& u, bool indexedPath, bool unfilled) {
     const std::size_t n = mesh.vertexCount();
     const bool strip = mesh.mode == Prim::QuadStrip;
     const std::size_t quads = strip ? (n >= 4 ? (n - 2) / 2 : 0) : n / 4;
     const std::size_t perChunk = strip ? kStripQuadsPerChunk : kQuadsPerChunk;
     std::vector<bool> chunks((quads + perChunk - 1) / perChunk, unfilled);
-    if (unfilled || indexedPath) return chunks;
+    if (unfilled || (indexedPath && !strip)) return chunks;
     auto outside = [&](std::size_t k) { return outsideClipVolume(clipPosition(u, mesh.positions[mesh.indices.empty() ? k : mesh.indices[k]])); };
     for (std::size_t c = 0; c < chunks.size(); c++) {
         // the chunk's vertices: quads c*perChunk .. ; a strip's chunks share their two edge vertices

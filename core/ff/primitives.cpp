@@ -46,14 +46,12 @@ PrimitiveList convertPrimitives(const Mesh& mesh, const SplitRules& rules) {
             tri(v3, v0, v2); tri(v0, v1, v2);
         } else if (piped) {        // draw_decompose_tmp.h: (0, 1, 3), (1, 2, 3)
             tri(v0, v1, v3); tri(v1, v2, v3);
-        } else if (!flat && !indexedPath && stripQuad) {  // draw module order: (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3)
-            tri(v3, v0, v2); tri(v0, v1, v2);
+        } else if (stripQuad) {    // lp_setup_vbuf.c: (2i, 2i+1, 2i+3), (2i+2, 2i, 2i+3), 2i+3 last in both
+            tri(v0, v1, v2); tri(v3, v0, v2);
         } else if (!flat && !indexedPath) {
             tri(v0, v1, v2); tri(v0, v2, v3);
-        } else if (!stripQuad) {
+        } else {
             tri(v0, v1, v3); tri(v1, v2, v3);
-        } else {  // quad strip, flat or indexed: keep 2i+3 (v2) last in both triangles
-            tri(v0, v1, v2); tri(v3, v0, v2);
         }
     };
 

@@ -6,9 +6,10 @@
 //   line loop   -> line list (i, i+1) ..., closing (n-1, 0)
 //   quads       -> (0,1,2),(0,2,3) for non-indexed smooth submissions; (0,1,3),(1,2,3) when indexed
 //                  or flat (measured on llvmpipe, see DESIGN.md)
-//   quad strip  -> each quad (2i, 2i+1, 2i+3, 2i+2) split along 2i..2i+3, 2i+3 last in both triangles;
-//                  non-indexed smooth ones in the draw module's order (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3),
-//                  the others as (2i, 2i+1, 2i+3), (2i+2, 2i, 2i+3) (measured on llvmpipe)
+//   quad strip  -> each quad (2i, 2i+1, 2i+3, 2i+2) split along 2i..2i+3, 2i+3 last in both triangles:
+//                  (2i, 2i+1, 2i+3), (2i+2, 2i, 2i+3) as llvmpipe's setup draws a strip (lp_setup_vbuf.c),
+//                  or (2i+2, 2i, 2i+3), (2i, 2i+1, 2i+3) in chunks on the pipeline path (the draw
+//                  module's decomposition); the order shows where a folded quad's triangles overlap
 //   polygon     -> (i+1, i+2, 0): GL's provoking vertex for polygons is the first one
 #pragma once
 #include <cstddef>
