@@ -242,7 +242,7 @@ std::vector<std::uint8_t> zeroAreaTriangles(const Mesh& mesh, const std::vector<
     std::vector<std::uint8_t> out;
     auto usable = [&](std::uint32_t k) {
         const glm::vec4 c = clipPosition(u, mesh.positions[k]);
-        return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w) && c.w > 0.0f && !outsideClipVolume(c);
+        return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
     };
     for (std::size_t t = 0; t + 3 <= list.size(); t += 3) {
         const glm::vec4 &a = mesh.positions[list[t]], &b = mesh.positions[list[t + 1]], &c = mesh.positions[list[t + 2]];

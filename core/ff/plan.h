@@ -123,8 +123,12 @@ std::vector<bool> pipelineChunks(const Mesh& mesh, const FFUniforms& u, bool ind
 
 // Per triangle of a triangle list (`list` from convertPrimitives with SplitRules::asList): 1 when
 // the triangle has zero area exactly on every implementation, two of its corners being one
-// position (so their window coordinates are the same floats), and needs no clipping (all three
-// corners finite and inside the clip volume, w > 0). Empty when no triangle is.
+// position (so their window coordinates are the same floats), with finite clip coordinates. One
+// that needs clipping keeps that: Mesa's clipper interpolates an edge from its endpoint nearer the
+// plane, with the same t for both directions, so the two edges from the repeated corner to a third
+// one are cut at one point, and a piece cut by one plane again has two corners at one position
+// (lavapipe runs the same clipper on the zero-area pass; a piece with three distinct collinear
+// corners, possible when two planes cut, is left to the arithmetic). Empty when no triangle is.
 std::vector<std::uint8_t> zeroAreaTriangles(const Mesh& mesh, const std::vector<std::uint32_t>& list, const FFUniforms& u);
 
 // A vertex's clip position as ff.vert computes gl_Position (MUL + 3 MAD by columns, unfused).
