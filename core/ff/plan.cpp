@@ -129,7 +129,11 @@ void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, Dr
     const Prim mode = d.mesh->mode;
     const bool covers = v.x <= 0 && v.y <= 0 && v.x + v.width >= frame.width && v.y + v.height >= frame.height;
     const bool wideLines = isLineMode(mode) && st.lineWidth > 1.0f;
-    if (wideLines && !covers) {
+    // A line GL clips at a viewport edge that is not the target's may light the pixel just past
+    // it (its last pixel by the diamond rule), which lavapipe's viewport would cut: the same wider
+    // viewport, however thin the line.
+    const bool clippedLines = isLineMode(mode) && anyOutsideClipVolume(*d.mesh, p.uniforms);
+    if ((wideLines || clippedLines) && !covers) {
         // 2^k times GL's viewport around the same centre (k >= 1 per axis, the least that covers
         // the target): scaling clip x, y by 2^-k is exact, so are the window coordinates.
         const float hw = float(v.width) * 0.5f, hh = float(v.height) * 0.5f;
@@ -144,8 +148,6 @@ void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, Dr
             p.uniforms.rasterViewport = glm::vec4(cx, cy, sx * hw, sy * hh);
             p.wideViewport = p.clipViewport = true;
         }
-    } else if (isLineMode(mode) && anyOutsideClipVolume(*d.mesh, p.uniforms)) {
-        p.clipViewport = true;
     } else if (mode == Prim::Points && ffLegacyPointSize(st.pointSize) > 1 && !covers) {
         const int x0 = std::min(v.x, 0), y0 = std::min(v.y, 0);
         const int x1 = std::max(v.x + v.width, frame.width), y1 = std::max(v.y + v.height, frame.height);
@@ -154,6 +156,7 @@ void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, Dr
         p.uniforms.rasterViewport = glm::vec4(float(x0) + hw, float(y0) + hh, hw, hh);
         p.wideViewport = true;
     }
+    if (clippedLines) p.clipViewport = true;
     p.viewport[4] = float(frame.depthNear);
     p.viewport[5] = float(frame.depthFar);
 }
