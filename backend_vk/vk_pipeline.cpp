@@ -243,6 +243,7 @@ Status VkPipelines::createLayouts() {
 Status VkPipelines::createModules(shaders::ShaderKind kind) {
     Vk& vk = *vk_;
     auto module = [&](shaders::SpirvBlob blob, VkShaderModule& out) -> Status {
+        if (blob.bytes() == 0) return Status::error("backend_vk: a shader variant has no SPIR-V (shaders/shaders.cpp tables)");
         VkShaderModuleCreateInfo smi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         smi.codeSize = blob.bytes();
         smi.pCode = blob.words;

@@ -46,13 +46,14 @@ endfunction()
 
 lockstep_shader(ff.vert ff_vert 16)
 lockstep_shader(ff.frag ff_frag 16)
-# Wide lines under a widened Vulkan viewport, clipped at GL's by gl_ClipDistance (no edge flags).
-lockstep_shader(ff.vert ff_vert_clip 8 -DFF_CLIP_VIEWPORT=1)
+# Wide lines under a widened Vulkan viewport, clipped at GL's by gl_ClipDistance (with edge flags:
+# glPolygonMode(GL_LINE) of split polygons).
+lockstep_shader(ff.vert ff_vert_clip 16 -DFF_CLIP_VIEWPORT=1)
 # glPolygonMode(GL_POINT) of triangles that need clipping: Mesa's clipper and unfilled stage.
 lockstep_shader(ff_clip_points.geom ff_clip_points_geom 16)
 # The "textbook" vertex stage (--shader textbook): the GL 2.1 equations written plainly.
 lockstep_shader(ff_textbook.vert ff_textbook_vert 16)
-lockstep_shader(ff_textbook.vert ff_textbook_vert_clip 8 -DFF_CLIP_VIEWPORT=1)
+lockstep_shader(ff_textbook.vert ff_textbook_vert_clip 16 -DFF_CLIP_VIEWPORT=1)
 
 # One header that includes every generated one (shaders.cpp).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/ff_spirv_all.h CONTENT "${includes}")

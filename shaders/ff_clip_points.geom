@@ -31,7 +31,7 @@
 // fused result, so the point is emitted at w = 1 under a depth range [0, 1] with clip z in [0, w]
 // (the pipeline's depthClipControl is off): window z is then exactly GL's, and x, y land within
 // 0.01 px of the centre of the 1/256 cell GL's coordinate snaps to (llvmpipe's subpixel_snap),
-// under a Vulkan viewport that covers the target with a margin (u.rasterViewport).
+// under a Vulkan viewport that covers the target with a margin (u.pointsViewport).
 #extension GL_GOOGLE_include_directive : require
 #include "ff_common.glsl"
 
@@ -124,14 +124,14 @@ void interp(int dst, float t, int o, int i) {
 }
 
 // The point of vertex v: its GL window position snapped like llvmpipe's point setup (and nudged
-// like ff.vert's nudgedPoint), placed through the Vulkan viewport u.rasterViewport at w = 1.
+// like ff.vert's nudgedPoint), placed through the Vulkan viewport u.pointsViewport at w = 1.
 void emitPoint(int v, float z, vec4 front) {
     if (any(greaterThan(abs(W[v].xy), vec2(1.0e6)))) return;  // far outside (and no int overflow below)
     ivec2 fx = ivec2(roundEven(W[v].xy * 256.0));
     const int edge = (kPointSize & 1) != 0 ? 0 : 128;
     fx += ivec2(equal(fx & 255, ivec2(edge)));
     precise vec2 snapped = vec2(fx) / 256.0;
-    precise vec2 ndc = (snapped - u.rasterViewport.xy) / u.rasterViewport.zw;
+    precise vec2 ndc = (snapped - u.pointsViewport.xy) / u.pointsViewport.zw;
     if (any(greaterThan(abs(ndc), vec2(0.999)))) return;  // beyond the margin: no pixel of it is in the target
     gl_Position = vec4(ndc, clamp(z, 0.0, 1.0), 1.0);
     gl_PointSize = float(kPointSize);

@@ -28,8 +28,8 @@ SpirvBlob ffFragSpirv(unsigned variant) {
 }
 
 SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind) {
-    static const SpirvBlob exact[kFFClipVariantCount] = {LOCKSTEP_8(ff_vert_clip)};
-    static const SpirvBlob textbook[kFFClipVariantCount] = {LOCKSTEP_8(ff_textbook_vert_clip)};
+    static const SpirvBlob exact[kFFClipVariantCount] = {LOCKSTEP_16(ff_vert_clip)};
+    static const SpirvBlob textbook[kFFClipVariantCount] = {LOCKSTEP_16(ff_textbook_vert_clip)};
     const SpirvBlob* table = kind == ShaderKind::Textbook ? textbook : exact;  // as in ffVertSpirv
     return table[variant % kFFClipVariantCount];
 }

@@ -112,6 +112,7 @@ FFUniforms ffUniforms(const Frame& frame, const Draw& draw, const DrawMatrices& 
     const float hw = float(vp.width) * 0.5f, hh = float(vp.height) * 0.5f;  // Mesa's _mesa_get_viewport_xform
     u.viewport = glm::vec4(float(vp.x) + hw, float(vp.y) + hh, hw, hh);
     u.rasterViewport = u.viewport;
+    u.pointsViewport = u.viewport;
     {   // _mesa_get_viewport_xform: near/far are GLfloat, the scale and translate computed in double
         const double n = double(float(std::clamp(frame.depthNear, 0.0, 1.0))), f = double(float(std::clamp(frame.depthFar, 0.0, 1.0)));
         u.viewportDepth = glm::vec4(float(0.5 * (f - n)), float(0.5 * (n + f)), 0.0f, 0.0f);

@@ -60,7 +60,7 @@ struct FFUniforms {
 #undef LOCKSTEP_FF_V
 #undef LOCKSTEP_FF_A
 static_assert(sizeof(FFLight) == 11 * 16, "FFLight must have std140's layout (vec4s only)");
-static_assert(sizeof(FFUniforms) == (3 * 4 + 3 + 2 + 1 + 1 + 1 + 1 + 1 + 1) * 16 + kFFMaxLights * sizeof(FFLight), "FFUniforms must have std140's layout");
+static_assert(sizeof(FFUniforms) == (3 * 4 + 3 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 1) * 16 + kFFMaxLights * sizeof(FFLight), "FFUniforms must have std140's layout");
 
 // Computes every constant for one draw of `frame`, using core::drawMatrices and core::eyeLight.
 FFUniforms ffUniforms(const Frame& frame, const Draw& draw);

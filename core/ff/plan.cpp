@@ -123,7 +123,7 @@ unsigned variantFor(const FFUniforms& u, const Draw& d) {
 // set, as lavapipe always sets it), so such draws get a wider viewport and ff.vert places the
 // point square or line through it (rasterViewport). A line that GL clips gets clip distances at
 // GL's view volume (lavapipe would clip it against its guard band: other endpoints, other pixels).
-void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, DrawPlan& p) {
+void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, bool polygonLines, DrawPlan& p) {
     const Viewport v = frame.effectiveViewport();
     const RenderState& st = d.state;
     const Prim mode = d.mesh->mode;
@@ -133,7 +133,12 @@ void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, Dr
     // it (its last pixel by the diamond rule), which lavapipe's viewport would cut: the same wider
     // viewport, however thin the line.
     const bool clippedLines = isLineMode(mode) && anyOutsideClipVolume(*d.mesh, p.uniforms);
-    if ((wideLines || clippedLines) && !covers) {
+    // Wide glPolygonMode(GL_LINE) edges reach past the viewport too. Only where no vertex needs
+    // clipping: Mesa's clipper draws an edge along a user clip plane where it cuts a polygon, and
+    // none along the view volume, so the clip distances would add edges GL does not draw; with
+    // every vertex inside they clip nothing.
+    const bool wideEdges = polygonLines && st.lineWidth > 1.0f && !anyOutsideClipVolume(*d.mesh, p.uniforms);
+    if ((wideLines || clippedLines || wideEdges) && !covers) {
         // 2^k times GL's viewport around the same centre (k >= 1 per axis, the least that covers
         // the target): scaling clip x, y by 2^-k is exact, so are the window coordinates.
         const float hw = float(v.width) * 0.5f, hh = float(v.height) * 0.5f;
@@ -281,7 +286,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // Different front and back modes: GL rasterises the primitives in order, each in its facing's
     // mode; one pipeline has one mode, so each primitive is recorded on its own.
     p.perPrimitive = polygons && front != back;
-    planViewport(frame, d, limits, p);
+    planViewport(frame, d, limits, polygons && (front == PolygonMode::Line || back == PolygonMode::Line), p);
 
     // llvmpipe's glDrawArrays quad split looks at whether the fragment shader has a constant (flat)
     // input, not at glShadeModel: Mesa's fixed-function fragment program reads no colour with
@@ -400,7 +405,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
             p.clipPointsViewport[4] = 0.0f;
             p.clipPointsViewport[5] = 1.0f;
             const float hw = w[2] * 0.5f, hh = w[3] * 0.5f;  // lavapipe's get_viewport_xform
-            p.uniforms.rasterViewport = glm::vec4(hw + w[0], hh + w[1], hw, hh);
+            p.uniforms.pointsViewport = glm::vec4(hw + w[0], hh + w[1], hw, hh);  // not rasterViewport: a line pass of the draw may use that
         }
     }
     return p;

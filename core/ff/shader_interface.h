@@ -59,7 +59,7 @@
 #define FF_VARIANT_TEXTURED 4       // FF_TEXTURED: texture coordinate + sampler (set 1)
 #define FF_VARIANT_EDGE_FLAGS 8     // FF_EDGE_FLAGS: corner coordinate + internal-edge mask
 #define FF_VARIANT_COUNT 16
-#define FF_CLIP_VARIANT_COUNT 8     // FF_CLIP_VIEWPORT modules exist for variants 0..7
+#define FF_CLIP_VARIANT_COUNT 16    // FF_CLIP_VIEWPORT modules exist for every variant
 
 // The per-draw uniform block (std140: only vec4 / ivec4 / mat4 members and arrays of them), as
 // X-macros: V(type, name) for a member, A(type, name, n) for an array. C++ (core/ff/lighting.h)
@@ -85,6 +85,7 @@
     V(mat4, texMatrix)        /* GL_TEXTURE matrix (Frame::textureMatrix like Mesa's stack) */      \
     V(vec4, viewport)         /* xy translate, zw scale: window = ndc * scale + translate */        \
     V(vec4, rasterViewport)   /* the same for the Vulkan viewport the draw is recorded with */      \
+    V(vec4, pointsViewport)   /* the same for the clip-points passes' viewport (their own) */       \
     V(vec4, viewportDepth)    /* x, y: GL's window z scale, translate; z, w: draw offset stage's units, scale */ \
     A(FFLight, lights, FF_MAX_LIGHTS) /* enabled lights, compacted, in GL index order */
 
