@@ -47,6 +47,9 @@ DeviceLimits limits() {
     l.maxPointSize = 64;
     l.maxLineWidth = 64;
     l.perVertexOffset = true;
+    l.maxViewport[0] = l.maxViewport[1] = 4096;  // lavapipe's
+    l.viewportBounds[0] = -8192;
+    l.viewportBounds[1] = 8191;
     return l;
 }
 
@@ -145,6 +148,31 @@ TEST(PlanOffset, ZeroAreaTrianglesGetTheOffsetStageInAnUnfilledDrawThatIsNotOffs
         zeroPass = zeroPass || r.zeroArea;
     }
     EXPECT_TRUE(zeroPass);
+}
+
+TEST(PlanViewport, LinesThatReachPastASubViewportGetTheWiderVulkanViewport) {
+    RenderState st;
+    Frame f = frameOf(concat({kFront}), st);
+    f.viewport = {16, 16, 32, 32};
+    auto plan = [&](Prim mode, std::vector<glm::vec4> positions, float width, PolygonMode pm) {
+        Frame g = f;
+        auto m = std::make_shared<Mesh>(*g.draws[0].mesh);
+        m->mode = mode;
+        m->positions = std::move(positions);
+        g.draws[0].mesh = m;
+        g.draws[0].state.lineWidth = width;
+        g.draws[0].state.polygonFront = g.draws[0].state.polygonBack = pm;
+        return planDraw(g, 0, limits());
+    };
+    // A thin line that needs clipping: its last pixel may lie past the viewport edge.
+    const DrawPlan thin = plan(Prim::Lines, {{0, 0, 0, 1}, {3, 0, 0, 1}}, 1.0f, PolygonMode::Fill);
+    EXPECT_TRUE(thin.wideViewport);
+    EXPECT_TRUE(thin.clipViewport);
+    EXPECT_FALSE(plan(Prim::Lines, {{0, 0, 0, 1}, {0.5f, 0, 0, 1}}, 1.0f, PolygonMode::Fill).wideViewport);
+    // Wide polygon-mode edges: only with every vertex inside (clip distances would add edges).
+    EXPECT_TRUE(plan(Prim::Triangles, concat({kFront}), 3.0f, PolygonMode::Line).wideViewport);
+    EXPECT_FALSE(plan(Prim::Triangles, concat({kOutside}), 3.0f, PolygonMode::Line).wideViewport);
+    EXPECT_FALSE(plan(Prim::Triangles, concat({kFront}), 3.0f, PolygonMode::Fill).wideViewport);
 }
 
 }  // namespace

@@ -44,6 +44,20 @@ TEST(VkTopology, QuadStripQuadsKeepRungsAndRails) {
     EXPECT_EQ(p.internalEdges, (Masks{2, 1, 2, 1}));
 }
 
+TEST(VkTopology, QuadStripTriangleOrderFollowsTheDrawModulePath) {
+    // The emit path (llvmpipe's setup draws the strip) gives (0,1,3) then (2,0,3) for every
+    // submission, smooth or flat, indexed or not; a chunk on the pipeline path gives the draw
+    // module's decomposition, (2,0,3) then (0,1,3). Only overlapping triangles tell them apart.
+    const Tris setup{0, 1, 3, 2, 0, 3};
+    EXPECT_EQ(convertPrimitives(mesh(Prim::QuadStrip, 4), false, false).indices, setup);
+    EXPECT_EQ(convertPrimitives(mesh(Prim::QuadStrip, 4), false, true).indices, setup);
+    lockstep::core::ff::SplitRules piped;
+    piped.pipelineChunks = {true};
+    EXPECT_EQ(convertPrimitives(mesh(Prim::QuadStrip, 4), piped).indices, (Tris{2, 0, 3, 0, 1, 3}));
+    piped.indexedPath = true;
+    EXPECT_EQ(convertPrimitives(mesh(Prim::QuadStrip, 4, {0, 1, 2, 3}), piped).indices, (Tris{2, 0, 3, 0, 1, 3}));
+}
+
 TEST(VkTopology, PolygonFanMarksEveryEdgeFromVertexZeroButTheSides) {
     // Hexagon: (1,2,0),(2,3,0),(3,4,0),(4,5,0). Sides 1-2 ... 4-5 and 0-1, 5-0 are boundary edges.
     auto p = convertPrimitives(mesh(Prim::Polygon, 6), false, false);
