@@ -196,10 +196,9 @@ Status VkContext::checkDevice(Vk& vk) {
     limits.maxPointSize = props.limits.pointSizeRange[1];
     limits.minLineWidth = props.limits.lineWidthRange[0];
     limits.maxLineWidth = props.limits.lineWidthRange[1];
-    // Optional: glPolygonMode(GL_POINT) of triangles that need clipping replays Mesa's clipper in
-    // a geometry shader that writes gl_PointSize (shaders/ff_clip_points.geom); without them those
-    // passes are drawn as before.
-    // It replays the draw module's fused viewport mapping in double (shaderFloat64).
+    // Optional: glPolygonMode(GL_POINT) replays Mesa's clipper and unfilled stage in a geometry
+    // shader that writes gl_PointSize and maps to the window in double, as the draw module's fused
+    // mapping does (shaders/ff_clip_points.geom); without these features point mode is lavapipe's.
     limits.fusedViewport = cpuHasFma();
     limits.clipPointsShader = f2.features.geometryShader && f2.features.shaderTessellationAndGeometryPointSize && f2.features.shaderFloat64;
     // Optional: line stipple routes a fill pass through lavapipe's draw-module pipeline

@@ -1,6 +1,9 @@
 // backend_vk/vk_pipeline.cpp — see vk_pipeline.h.
 #include "backend_vk/vk_pipeline.h"
 
+#include <algorithm>
+#include <array>
+
 #include <glm/glm.hpp>
 
 #include "backend_vk/vk_util.h"
@@ -292,13 +295,16 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     // the geometry stage gets the point size and its own key, the fragment stage has no edge flags.
     FFKey vKey = key.spec;
     if (key.clipPoints) { vKey[kSpecPointSize] = 0; vKey[kSpecPolygonPoints] = 0; }
-    const std::int32_t gData[7] = {key.spec[kSpecPointSize], key.gsSpec[0], key.gsSpec[1], key.gsSpec[2], key.gsSpec[3], key.gsSpec[4], key.gsSpec[5]};
-    const uint32_t gIds[7] = {FF_SPEC_POINT_SIZE, FF_SPEC_GS_CULL, FF_SPEC_GS_FACES, FF_SPEC_GS_FRONT_CCW, FF_SPEC_GS_TWO_SIDE, FF_SPEC_GS_OFFSET, FF_SPEC_GS_FUSED};
-    VkSpecializationMapEntry gEntries[7];
-    for (uint32_t i = 0; i < 7; ++i) gEntries[i] = {gIds[i], uint32_t(i * sizeof(std::int32_t)), sizeof(std::int32_t)};
+    // The point size, then RasterPass::gsKey in FF_SPEC_GS_* order.
+    constexpr uint32_t kG = 1 + uint32_t(std::tuple_size_v<decltype(key.gsSpec)>);
+    std::int32_t gData[kG] = {key.spec[kSpecPointSize]};
+    std::copy(key.gsSpec.begin(), key.gsSpec.end(), gData + 1);
+    const uint32_t gIds[kG] = {FF_SPEC_POINT_SIZE, FF_SPEC_GS_CULL, FF_SPEC_GS_FACES, FF_SPEC_GS_FRONT_CCW, FF_SPEC_GS_TWO_SIDE, FF_SPEC_GS_OFFSET, FF_SPEC_GS_FUSED};
+    VkSpecializationMapEntry gEntries[kG];
+    for (uint32_t i = 0; i < kG; ++i) gEntries[i] = {gIds[i], uint32_t(i * sizeof(std::int32_t)), sizeof(std::int32_t)};
     VkSpecializationInfo vSpec{uint32_t(kSpecVertexCount), vEntries, sizeof(FFKey), vKey.data()};
     VkSpecializationInfo fSpec{uint32_t(kSpecCount - kSpecVertexCount), fEntries, sizeof(FFKey), key.spec.data()};
-    VkSpecializationInfo gSpec{7, gEntries, sizeof(gData), gData};
+    VkSpecializationInfo gSpec{kG, gEntries, sizeof(gData), gData};
     const unsigned fragVariant = key.clipPoints ? (key.variant & ~unsigned(shaders::kFFVariantEdgeFlags)) : key.variant;
     VkPipelineShaderStageCreateInfo stages[3]{};
     stages[0].sType = stages[1].sType = stages[2].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
