@@ -97,7 +97,7 @@ struct Recorded {
     uint32_t first, count;          // index range (UINT32_MAX: all) of the list or edge geometry
     bool wideViewport;              // recorded under `viewport` instead of the frame's
     VkViewport viewport;
-    bool clipPoints = false;        // a clip-points pass (it also draws the draw's zero-area triangles)
+    bool geometryStage = false;     // a clip-points or clip-lines pass (it also draws the draw's zero-area triangles)
 };
 
 struct VkBackend::Impl {
@@ -514,10 +514,10 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
             VkPipeline pipeline = VK_NULL_HANDLE;
             const PipelineKey key = pipelineKey(plan, p, d, list->second.topology);
             LOCKSTEP_TRY(pipes.get(key, pipeline));
-            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, key.depthBias, pass.biasUnits, pass.biasFactor, 0, UINT32_MAX, plan.wideViewport || pass.clipPoints,
-                              pass.clipPoints ? clipPointsViewport : wide, pass.clipPoints});
+            passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, key.depthBias, pass.biasUnits, pass.biasFactor, 0, UINT32_MAX, plan.wideViewport || pass.geometryStage(),
+                              pass.geometryStage() ? clipPointsViewport : wide, pass.geometryStage()});
         }
-        // Zero-area triangles (plan.zeroArea) go to their own pass and to the clip-points passes,
+        // Zero-area triangles (plan.zeroArea) go to their own pass and to the geometry-stage passes,
         // or nowhere; the other passes draw runs of the remaining triangles (one triangle at a time
         // when passes interleave).
         std::vector<std::uint8_t> zero;
@@ -544,7 +544,7 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
                 if (!zero.empty() && zero[t / 3]) {
                     flush(t);
                     for (Recorded r : passes)
-                        if (r.clipPoints) { r.first = t; r.count = 3; recs.push_back(r); }
+                        if (r.geometryStage) { r.first = t; r.count = 3; recs.push_back(r); }
                     for (Recorded r : zeroPass) { r.first = t; r.count = 3; recs.push_back(r); }
                     run = t + 3;
                 } else if (interleave) {

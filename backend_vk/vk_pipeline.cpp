@@ -143,14 +143,16 @@ PipelineKey pipelineKey(const core::ff::DrawPlan& plan, const core::ff::RasterPa
                     pass.mode, pass.lineWidth, pass.depthBias, pass.variant, pass.key};
     key.clipViewport = plan.clipViewport;
     key.perVertexOffset = pass.perVertexOffset;
-    if (pass.clipPoints) {  // triangles in, points out: no polygon mode, culling or bias of Vulkan's
+    if (pass.clipPoints || pass.clipLines) {  // triangles in, points or lines out: no polygon mode, culling or bias of Vulkan's
         key.clipPoints = true;
+        key.clipLines = pass.clipLines;
         key.gsSpec = pass.gsKey;
         key.clipViewport = false;
         key.polygonMode = core::PolygonMode::Fill;
         key.cull = core::CullMode::None;
         key.depthBias = false;
-        key.lineWidth = 1.0f;
+        key.perVertexOffset = false;
+        if (!pass.clipLines) key.lineWidth = 1.0f;
     }
     if (!key.depthTest) { key.depthMask = false; key.depthFunc = core::CompareFunc::Always; }
     if (!key.blend) { key.src = core::BlendFactor::One; key.dst = core::BlendFactor::Zero; }
@@ -259,7 +261,11 @@ Status VkPipelines::createModules(shaders::ShaderKind kind) {
     }
     for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v, kind), vertClip_[v]));
     if (ctx_->limits.clipPointsShader)
-        for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffClipPointsGeomSpirv(v), geomClipPoints_[v]));
+        for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) {
+            LOCKSTEP_TRY(module(shaders::ffClipPointsGeomSpirv(v), geomClipPoints_[v]));
+            LOCKSTEP_TRY(module(shaders::ffClipLinesGeomSpirv(v), geomClipLines_[v]));
+            if (v < shaders::kFFPerspVariantCount) LOCKSTEP_TRY(module(shaders::ffFragPerspSpirv(v), fragPersp_[v]));
+        }
     return {};
 }
 
@@ -273,6 +279,8 @@ void VkPipelines::destroy() {
     for (VkShaderModule m : frag_) if (m) vk.DestroyShaderModule(device, m, nullptr);
     for (VkShaderModule m : vertClip_) if (m) vk.DestroyShaderModule(device, m, nullptr);
     for (VkShaderModule& m : geomClipPoints_) if (m) { vk.DestroyShaderModule(device, m, nullptr); m = VK_NULL_HANDLE; }
+    for (VkShaderModule& m : geomClipLines_) if (m) { vk.DestroyShaderModule(device, m, nullptr); m = VK_NULL_HANDLE; }
+    for (VkShaderModule& m : fragPersp_) if (m) { vk.DestroyShaderModule(device, m, nullptr); m = VK_NULL_HANDLE; }
     if (layout) vk.DestroyPipelineLayout(device, layout, nullptr);
     if (textureSetLayout) vk.DestroyDescriptorSetLayout(device, textureSetLayout, nullptr);
     if (setLayout) vk.DestroyDescriptorSetLayout(device, setLayout, nullptr);
@@ -313,14 +321,16 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     stages[0].pName = "main";
     stages[0].pSpecializationInfo = &vSpec;
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = frag_[fragVariant];
+    stages[1].module = key.clipLines ? fragPersp_[fragVariant % shaders::kFFPerspVariantCount] : frag_[fragVariant];
     stages[1].pName = "main";
     stages[1].pSpecializationInfo = &fSpec;
     stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
-    stages[2].module = geomClipPoints_[key.variant % shaders::kFFVariantCount];
+    // (not `(cond ? a : b)[i]`, which GCC 12's UBSan build miscompiles: shaders/shaders.cpp)
+    const VkShaderModule* geom = key.clipLines ? geomClipLines_ : geomClipPoints_;
+    stages[2].module = geom[key.variant % shaders::kFFVariantCount];
     stages[2].pName = "main";
     stages[2].pSpecializationInfo = &gSpec;
-    if (key.clipPoints && !stages[2].module) return Status::error("backend_vk: a clip-points pipeline without geometry shaders");
+    if (key.clipPoints && (!stages[2].module || !stages[1].module)) return Status::error("backend_vk: a clip-points or clip-lines pipeline without geometry shaders");
 
     VkVertexInputBindingDescription bindings[6] = {{0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
                                                    {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},

@@ -36,9 +36,10 @@ struct PipelineKey {
     core::ff::FFKey spec;
     bool clipViewport = false;  // ff.vert's FF_CLIP_VIEWPORT module (wide lines under a widened viewport)
     bool clipPoints = false;    // ff_clip_points.geom between the stages, clip z in [0, w] (RasterPass::clipPoints)
+    bool clipLines = false;     // its FF_GS_LINES form and ff.frag's FF_PERSP_REPLAY (RasterPass::clipLines); clipPoints is set too
     std::array<std::int32_t, 6> gsSpec{};  // its specialisation constants (RasterPass::gsKey)
     bool perVertexOffset = false;  // RasterPass::perVertexOffset: line stipple on (all ones), so lavapipe offsets in its draw module
-    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec, clipViewport, clipPoints, gsSpec, perVertexOffset); }
+    auto tie() const { return std::tie(topology, cull, frontFace, depthTest, depthMask, depthFunc, blend, src, dst, polygonMode, lineWidth, depthBias, variant, spec, clipViewport, clipPoints, clipLines, gsSpec, perVertexOffset); }
     bool operator<(const PipelineKey& o) const { return tie() < o.tie(); }
 };
 
@@ -68,6 +69,8 @@ private:
     VkShaderModule vert_[shaders::kFFVariantCount] = {}, frag_[shaders::kFFVariantCount] = {};  // by variant bits
     VkShaderModule vertClip_[shaders::kFFClipVariantCount] = {};                              // FF_CLIP_VIEWPORT
     VkShaderModule geomClipPoints_[shaders::kFFVariantCount] = {};                            // ff_clip_points.geom (when supported)
+    VkShaderModule geomClipLines_[shaders::kFFVariantCount] = {};                             // its FF_GS_LINES form (when supported)
+    VkShaderModule fragPersp_[shaders::kFFPerspVariantCount] = {};                            // ff.frag FF_PERSP_REPLAY (when supported)
     std::map<PipelineKey, VkPipeline> pipelines_;
 };
 

@@ -51,6 +51,10 @@ lockstep_shader(ff.frag ff_frag 16)
 lockstep_shader(ff.vert ff_vert_clip 16 -DFF_CLIP_VIEWPORT=1)
 # glPolygonMode(GL_POINT) of triangles that need clipping: Mesa's clipper and unfilled stage.
 lockstep_shader(ff_clip_points.geom ff_clip_points_geom 16)
+# glPolygonMode(GL_LINE) of triangles that need clipping under a viewport smaller than the target:
+# the same stages emitting lines, and the fragment stage that replays their perspective correction.
+lockstep_shader(ff_clip_points.geom ff_clip_lines_geom 16 -DFF_GS_LINES=1)
+lockstep_shader(ff.frag ff_frag_persp 8 -DFF_PERSP_REPLAY=1)
 # The "textbook" vertex stage (--shader textbook): the GL 2.1 equations written plainly.
 lockstep_shader(ff_textbook.vert ff_textbook_vert 16)
 lockstep_shader(ff_textbook.vert ff_textbook_vert_clip 16 -DFF_CLIP_VIEWPORT=1)

@@ -11,17 +11,27 @@
 // keeps every vertex output, so a specialisation constant that only makes an input dead still
 // costs per triangle and per vertex. FF_FLAT: flat colours; FF_TWO_SIDE: a back colour too;
 // FF_TEXTURED: the texture coordinate; FF_EDGE_FLAGS: GL's edge flags for split quads and polygons.
+// FF_PERSP_REPLAY (ff_frag_persp): the GL_LINE passes of ff_clip_points.geom, drawn at w = 1, bring
+// each smooth varying as value / w, noperspective, and 1 / w in vOow; llvmpipe's perspective
+// interpolation (lp_bld_interp.c) is then replayed: the linear interpolant times rcp(the linearly
+// interpolated 1 / w).
+#ifdef FF_PERSP_REPLAY
+#define FF_SMOOTH noperspective
+layout(location = 5) noperspective in float vOow;
+#else
+#define FF_SMOOTH
+#endif
 #ifdef FF_FLAT
 #define FF_INTERP flat
 #else
-#define FF_INTERP
+#define FF_INTERP FF_SMOOTH
 #endif
 layout(location = 0) FF_INTERP in vec4 vFront;
 #ifdef FF_TWO_SIDE
 layout(location = 1) FF_INTERP in vec4 vBack;
 #endif
 #ifdef FF_TEXTURED
-layout(location = 2) in vec4 vTexcoord;
+layout(location = 2) FF_SMOOTH in vec4 vTexcoord;
 layout(set = 1, binding = 0) uniform sampler2D tex0;
 #endif
 #ifdef FF_EDGE_FLAGS
@@ -75,19 +85,38 @@ void main() {
         if (kEdgePass == 2 && vCorner[k] == 1.0 && (vInternal & (1u << k2)) != 0u) discard;
     }
 #endif
+#ifdef FF_PERSP_REPLAY
+    precise float rw = 1.0 / vOow;
+#ifdef FF_FLAT
+    const vec4 front = vFront;
+#else
+    precise vec4 front = vFront * rw;
+#endif
+#else
+    const vec4 front = vFront;
+#endif
 #ifdef FF_TWO_SIDE
+#ifdef FF_PERSP_REPLAY
+    vec4 c = front;  // the geometry stage chose the colour (its lines are front-facing)
+#else
     vec4 c = (kFrontOnly || gl_FrontFacing) ? vFront : vBack;
+#endif
 #else
     // ff_fragment_shader.cpp get_gl_Color: with lighting off and no per-vertex colours Mesa's
     // fragment program uses the current colour (a uniform), not the interpolated one. GL clamps
     // that colour to [0, 1] before the texture environment (a glColor of 1.6 modulates like 1).
-    vec4 c = kCurrentColor ? clamp(u.color, 0.0, 1.0) : vFront;
+    vec4 c = kCurrentColor ? clamp(u.color, 0.0, 1.0) : front;
 #endif
 #ifdef FF_TEXTURED
     {
+#ifdef FF_PERSP_REPLAY
+        precise vec4 tc = vTexcoord * rw;
+#else
+        const vec4 tc = vTexcoord;
+#endif
         // TXP: coord.xy * rcp(coord.w), then the 2D sample (frcp + fmul in Mesa's NIR).
-        precise float q = 1.0 / vTexcoord.w;
-        precise vec2 st = vTexcoord.xy * q;
+        precise float q = 1.0 / tc.w;
+        precise vec2 st = tc.xy * q;
         vec4 t = texture(tex0, st);
         if (kTexEnv == 0) {          // GL_MODULATE: texel * previous, per component
             c = t * c;

@@ -32,11 +32,27 @@
 // (the pipeline's depthClipControl is off): window z is then exactly GL's, and x, y land within
 // 0.01 px of the centre of the 1/256 cell GL's coordinate snaps to (llvmpipe's subpixel_snap),
 // under a Vulkan viewport that covers the target with a margin (u.pointsViewport).
+//
+// FF_GS_LINES (ff_clip_lines_geom): the same stages for glPolygonMode(GL_LINE) of draws that need
+// clipping under a viewport smaller than the target. GL clips at the view volume and then draws
+// each edge at its full width, past the viewport's edge; lavapipe cuts it at its viewport. So the
+// edges Mesa's unfilled stage draws ((v2, v0), (v0, v1), (v1, v2) where the triangle's and the
+// vertex's edge flags are set) are emitted here, at w = 1 under the Vulkan viewport
+// [-S, S] x [-S, S] (u.pointsViewport = (0, 0, S, S), S a power of two): x / S is exact and
+// lavapipe maps it back with x * S + 0, so the window coordinates are GL's floats. At w = 1
+// lavapipe cannot make GL's perspective correction, so it is replayed: every smooth varying is
+// written noperspective as value * (1 / w), the value llvmpipe's line setup takes
+// (perspective_coef), with 1 / w itself in vOow, and ff.frag's FF_PERSP_REPLAY variant multiplies
+// by rcp(vOow) as llvmpipe's interpolation does (lp_bld_interp.c).
 #extension GL_GOOGLE_include_directive : require
 #include "ff_common.glsl"
 
 layout(triangles) in;
+#ifdef FF_GS_LINES
+layout(line_strip, max_vertices = 18) out;  // at most one line per edge of the clipped polygon (9)
+#else
 layout(points, max_vertices = 12) out;
+#endif
 
 layout(location = 0) in vec4 gFront[];
 #ifdef FF_TWO_SIDE
@@ -51,17 +67,23 @@ layout(location = 4) flat in uint gInternal[];
 #endif
 in gl_PerVertex { vec4 gl_Position; float gl_PointSize; } gl_in[];
 
+#ifdef FF_GS_LINES
+#define FF_SMOOTH noperspective
+layout(location = 5) noperspective out float vOow;
+#else
+#define FF_SMOOTH
+#endif
 #ifdef FF_FLAT
 #define FF_INTERP flat
 #else
-#define FF_INTERP
+#define FF_INTERP FF_SMOOTH
 #endif
 layout(location = 0) FF_INTERP out vec4 vFront;
 #ifdef FF_TWO_SIDE
 layout(location = 1) FF_INTERP out vec4 vBack;
 #endif
 #ifdef FF_TEXTURED
-layout(location = 2) out vec4 vTexcoord;
+layout(location = 2) FF_SMOOTH out vec4 vTexcoord;
 #endif
 out gl_PerVertex { vec4 gl_Position; float gl_PointSize; };
 
@@ -78,6 +100,7 @@ const int kMaxList = 12;
 const int kPool = 16;
 vec4 P[kPool];   // clip position
 vec3 W[kPool];   // GL's window coordinates
+float O[kPool];  // GL's window w, 1 / clip w
 vec4 F[kPool];   // front colour
 vec4 B[kPool];   // back colour
 vec4 T[kPool];   // texture coordinate
@@ -116,6 +139,7 @@ void interp(int dst, float t, int o, int i) {
     precise vec3 win = P[dst].xyz * oow;
     win = win * vec3(u.viewport.zw, u.viewportDepth.x) + vec3(u.viewport.xy, u.viewportDepth.y);
     W[dst] = win;
+    O[dst] = oow;
 #ifndef FF_FLAT
     F[dst] = linterp(t, F[o], F[i]);
     B[dst] = linterp(t, B[o], B[i]);
@@ -143,6 +167,37 @@ void emitPoint(int v, float z, vec4 front) {
     vTexcoord = T[v];
 #endif
     EmitVertex();
+    EndPrimitive();
+}
+
+// The line (a, b) of the unfilled stage, at GL's window coordinates through the Vulkan viewport
+// [-S, S]^2 (u.pointsViewport = (0, 0, S, S)), its varyings premultiplied by 1 / w (FF_GS_LINES).
+void emitVertex(int v, float z, vec4 colour) {
+    precise vec2 ndc = W[v].xy / u.pointsViewport.zw;
+    gl_Position = vec4(ndc, clamp(z, 0.0, 1.0), 1.0);
+    gl_PointSize = 1.0;
+#ifdef FF_FLAT
+    const vec4 c = colour;
+#else
+    precise vec4 c = colour * O[v];
+#endif
+    vFront = c;
+#ifdef FF_TWO_SIDE
+    vBack = c;  // the colour is chosen here
+#endif
+#ifdef FF_TEXTURED
+    precise vec4 t = T[v] * O[v];
+    vTexcoord = t;
+#endif
+#ifdef FF_GS_LINES
+    vOow = O[v];
+#endif
+    EmitVertex();
+}
+void emitLine(int a, float za, vec4 ca, int b, float zb, vec4 cb) {
+    if (any(greaterThan(abs(vec4(W[a].xy, W[b].xy)), u.pointsViewport.zwzw))) return;  // not within the viewport (planDraw makes it cover GL's)
+    emitVertex(a, za, ca);
+    emitVertex(b, zb, cb);
     EndPrimitive();
 }
 
@@ -202,6 +257,19 @@ void triangle(int v0, int v1, int v2, uint flags) {
             z[k] = o < 0.0 ? 0.0 : (o > 1.0 ? 1.0 : o);  // SATURATE
         }
     }
+#ifdef FF_GS_LINES
+    // lines(): (v2, v0), (v0, v1), (v1, v2), each where its first vertex's flags are set
+    for (int j = 0; j < 3; ++j) {
+        const int k = (j + 2) % 3, k1 = (k + 1) % 3;
+        if ((flags & (1u << k)) == 0u || !EF[vs[k]]) continue;
+#ifdef FF_FLAT
+        const int c = 2, c1 = 2;  // the provoking vertex of the original triangle
+#else
+        const int c = vs[k], c1 = vs[k1];
+#endif
+        emitLine(vs[k], z[k], backColour ? B[c] : F[c], vs[k1], z[k1], backColour ? B[c1] : F[c1]);
+    }
+#else
     for (int k = 0; k < 3; ++k) {
         if ((flags & (1u << k)) == 0u || !EF[vs[k]]) continue;
 #ifdef FF_FLAT
@@ -211,6 +279,7 @@ void triangle(int v0, int v1, int v2, uint flags) {
 #endif
         emitPoint(vs[k], z[k], backColour ? B[c] : F[c]);
     }
+#endif
 }
 
 void main() {
@@ -228,6 +297,7 @@ void main() {
         precise vec3 s = P[i].xyz * oow;
         W[i] = vec3(viewportMad(s.x, u.viewport.z, u.viewport.x), viewportMad(s.y, u.viewport.w, u.viewport.y),
                     viewportMad(s.z, u.viewportDepth.x, u.viewportDepth.y));
+        O[i] = oow;  // draw_llvm: 1 / w by a division
         F[i] = gFront[i];
 #ifdef FF_TWO_SIDE
         B[i] = gBack[i];

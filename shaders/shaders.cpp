@@ -39,4 +39,14 @@ SpirvBlob ffClipPointsGeomSpirv(unsigned variant) {
     return blobs[variant % kFFVariantCount];
 }
 
+SpirvBlob ffClipLinesGeomSpirv(unsigned variant) {
+    static const SpirvBlob blobs[kFFVariantCount] = {LOCKSTEP_16(ff_clip_lines_geom)};
+    return blobs[variant % kFFVariantCount];
+}
+
+SpirvBlob ffFragPerspSpirv(unsigned variant) {
+    static const SpirvBlob blobs[kFFPerspVariantCount] = {LOCKSTEP_8(ff_frag_persp)};
+    return blobs[variant % kFFPerspVariantCount];
+}
+
 }  // namespace lockstep::shaders

@@ -37,5 +37,11 @@ SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind = ShaderKind::Exact)
 // ff_clip_points.geom: glPolygonMode(GL_POINT) of triangles that need clipping, Mesa's clip, cull,
 // twoside, flatshade and unfilled stages (same interface variants as ff.vert's outputs).
 SpirvBlob ffClipPointsGeomSpirv(unsigned variant);
+// The same with FF_GS_LINES: glPolygonMode(GL_LINE) of triangles that need clipping, drawn past a
+// viewport smaller than the target; and ff.frag with FF_PERSP_REPLAY, its fragment stage (variants
+// 0..7: the geometry stage honours the edge flags).
+SpirvBlob ffClipLinesGeomSpirv(unsigned variant);
+constexpr unsigned kFFPerspVariantCount = 8;
+SpirvBlob ffFragPerspSpirv(unsigned variant);
 
 }  // namespace lockstep::shaders

@@ -175,4 +175,57 @@ TEST(PlanViewport, LinesThatReachPastASubViewportGetTheWiderVulkanViewport) {
     EXPECT_FALSE(plan(Prim::Triangles, concat({kFront}), 3.0f, PolygonMode::Fill).wideViewport);
 }
 
+// GL_LINE mode of triangles that need clipping under a viewport smaller than the target: the
+// geometry stage's line form under [-S, S]^2, S a power of two covering the target and GL's
+// viewport with a line's margin; not with the device's features off, not when the viewport covers
+// the target, not for the fill pass of a draw whose other face is filled.
+TEST(PlanViewport, ClippedLineModeEdgesPastASubViewportComeOutOfTheGeometryStage) {
+    RenderState st;
+    st.polygonFront = st.polygonBack = PolygonMode::Line;
+    st.lineWidth = 3.0f;
+    Frame f = frameOf(concat({kOutside, kFront}), st);
+    f.viewport = {16, 16, 32, 32};
+    DeviceLimits lim = limits();
+    lim.clipPointsShader = true;
+    const DrawPlan p = planDraw(f, 0, lim);
+    ASSERT_EQ(p.passes.size(), 1u);
+    EXPECT_TRUE(p.passes[0].clipLines);
+    EXPECT_FALSE(p.passes[0].clipPoints);
+    EXPECT_FALSE(p.passes[0].depthBias);
+    EXPECT_EQ(p.passes[0].cull, CullMode::None);
+    EXPECT_EQ(p.passes[0].lineWidth, 3.0f);
+    EXPECT_TRUE(p.rules.asList);
+    EXPECT_FALSE(p.wideViewport);
+    EXPECT_EQ(p.clipPointsViewport[0], -128.0f);  // 64 + 3 + 8 = 75 -> 128
+    EXPECT_EQ(p.clipPointsViewport[2], 256.0f);
+    EXPECT_EQ(p.uniforms.pointsViewport, glm::vec4(0.0f, 0.0f, 128.0f, 128.0f));
+    EXPECT_EQ(p.passes[0].gsKey[1], 3);  // both faces in GL_LINE
+
+    Frame far = f;  // a viewport far off the target widens S
+    far.viewport = {-300, 10, 20, 20};
+    EXPECT_EQ(planDraw(far, 0, lim).clipPointsViewport[0], -512.0f);
+    Frame huge = f;  // past the device's viewport: lavapipe's own lines
+    huge.viewport = {-5000, 10, 20, 20};
+    EXPECT_FALSE(planDraw(huge, 0, lim).passes[0].clipLines);
+
+    EXPECT_FALSE(planDraw(f, 0, limits()).passes[0].clipLines);  // no geometry shader
+    Frame covers = f;
+    covers.viewport = {0, 0, 64, 64};
+    EXPECT_FALSE(planDraw(covers, 0, lim).passes[0].clipLines);
+    Frame inside = frameOf(concat({kFront}), st);
+    inside.viewport = f.viewport;
+    const DrawPlan in = planDraw(inside, 0, lim);
+    EXPECT_FALSE(in.passes[0].clipLines);
+    EXPECT_TRUE(in.wideViewport);
+
+    Frame mixed = f;  // front GL_LINE, back GL_FILL: one pass each, the line pass through the shader
+    mixed.draws[0].state.polygonBack = PolygonMode::Fill;
+    const DrawPlan m = planDraw(mixed, 0, lim);
+    ASSERT_EQ(m.passes.size(), 2u);
+    EXPECT_TRUE(m.passes[0].clipLines);
+    EXPECT_EQ(m.passes[0].gsKey[1], 1);
+    EXPECT_FALSE(m.passes[1].clipLines);
+    EXPECT_EQ(m.passes[1].mode, PolygonMode::Fill);
+}
+
 }  // namespace

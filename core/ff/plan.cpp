@@ -166,6 +166,20 @@ void planViewport(const Frame& frame, const Draw& d, const DeviceLimits& lim, bo
     p.viewport[5] = float(frame.depthFar);
 }
 
+// The half size S of the Vulkan viewport [-S, S]^2 that RasterPass::clipLines draws under: a power
+// of two, so that x / S and back are exact, covering the target and GL's viewport (where the
+// clipped edges are) with a margin wider than a line; 0 where the device's viewport cannot.
+float clipLinesScale(const Frame& frame, const DeviceLimits& lim, float lineWidth) {
+    const Viewport v = frame.effectiveViewport();
+    const double reach = std::max({double(frame.width), double(frame.height), std::abs(double(v.x)), std::abs(double(v.x) + v.width),
+                                   std::abs(double(v.y)), std::abs(double(v.y) + v.height)}) + double(lineWidth) + 8.0;
+    double s = 1.0;
+    while (s < reach) s *= 2.0;
+    if (2.0 * s > double(lim.maxViewport[0]) || 2.0 * s > double(lim.maxViewport[1]) || -s < double(lim.viewportBounds[0]) || s > double(lim.viewportBounds[1]))
+        return 0.0f;
+    return float(s);
+}
+
 // Which face the first triangle of `list` (GL's decomposition, in order) that reaches Mesa's offset
 // stage has. The draw module runs clip -> cull -> offset: a triangle wholly outside the view
 // volume, or clipped to nothing, never arrives. (Culling never decides: st/mesa gives a culled
@@ -304,6 +318,18 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     // draw module's fused one: one D24 step at some points.)
     const bool pointMode = polygons && (front == PolygonMode::Point || back == PolygonMode::Point);
     const bool clipPoints = limits.clipPointsShader && pointMode;
+    // glPolygonMode(GL_LINE) of a draw that needs clipping under a viewport smaller than the target:
+    // GL clips at the view volume, then draws each edge at its width past the viewport's edge (a
+    // thin one may light the pixel just past it), which lavapipe cuts at its viewport; and the
+    // clip distances of the widened viewport cannot stand in for the view volume (Mesa's clipper
+    // draws an edge along a user plane where it cuts a polygon, none along the view volume). So
+    // those edges come out of the same geometry shader (RasterPass::clipLines).
+    const Viewport gv = frame.effectiveViewport();
+    const bool coversTarget = gv.x <= 0 && gv.y <= 0 && gv.x + gv.width >= frame.width && gv.y + gv.height >= frame.height;
+    const bool lineMode = polygons && (front == PolygonMode::Line || back == PolygonMode::Line);
+    const float linesScale = limits.clipPointsShader && lineMode && !coversTarget && anyOutsideClipVolume(*d.mesh, p.uniforms)
+                                 ? clipLinesScale(frame, limits, st.lineWidth) : 0.0f;
+    const bool clipLines = linesScale > 0.0f;
     // Zero-area triangles of unfilled draws. Mesa's cull stage computes the determinant of every
     // triangle (draw_pipe_cull.c) and passes one of zero area on unless back faces are culled; the
     // unfilled stage then draws it in mode[det >= 0] = the back mode for gallium's front_ccw, which
@@ -325,7 +351,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     const bool anyOffset = st.polygonOffsetFill || st.polygonOffsetLine || st.polygonOffsetPoint;
     const PolygonMode zeroMode = st.frontFace == FrontFace::CW ? back : front;
     p.zeroArea = unfilled && (p.perPrimitive || twoSideLit || anyOffset) && !backCulled;
-    p.rules.asList = p.perPrimitive || clipPoints || p.zeroArea;
+    p.rules.asList = p.perPrimitive || clipPoints || clipLines || p.zeroArea;
     if (mode == Prim::Quads || mode == Prim::QuadStrip) p.rules.pipelineChunks = pipelineChunks(*d.mesh, p.uniforms, indexedPath, unfilled);
 
     // Polygon offset. A filled draw is offset by llvmpipe's triangle setup, and llvmpipe (Mesa
@@ -355,7 +381,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         if (!frontCulled) p.passes.push_back({front, CullMode::Back, " (front faces)"});
         if (!backCulled) p.passes.push_back({back, CullMode::Front, " (back faces)"});
     }
-    if (p.zeroArea && zeroMode != PolygonMode::Fill && !(clipPoints && zeroMode == PolygonMode::Point)) {
+    if (p.zeroArea && zeroMode != PolygonMode::Fill && !(clipPoints && zeroMode == PolygonMode::Point) && !(clipLines && zeroMode == PolygonMode::Line)) {
         RasterPass z{zeroMode, CullMode::None, " (zero-area triangles)"};
         z.zeroArea = true;
         p.passes.push_back(z);
@@ -385,27 +411,31 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
         if (pass.zeroArea && (pass.variant & FF_VARIANT_TWO_SIDE)) pass.key[kSpecFrontOnly] = 1;
         // Offset points: the draw module's offset stage offsets each clipped fan triangle; whether
         // it does is offsetDraw (the first triangle's rule, above).
-        if (clipPoints && pass.mode == PolygonMode::Point) {
-            pass.clipPoints = true;
+        if ((clipPoints && pass.mode == PolygonMode::Point) || (clipLines && pass.mode == PolygonMode::Line)) {
+            (pass.mode == PolygonMode::Point ? pass.clipPoints : pass.clipLines) = true;
             const int cull = st.cull == CullMode::Front ? 1 : st.cull == CullMode::Back ? 2 : st.cull == CullMode::FrontAndBack ? 3 : 0;
-            const int faces = (front == PolygonMode::Point ? 1 : 0) | (back == PolygonMode::Point ? 2 : 0);
+            const int faces = (front == pass.mode ? 1 : 0) | (back == pass.mode ? 2 : 0);
             pass.gsKey = {cull, faces, st.frontFace == FrontFace::CW ? 1 : 0, (p.uniforms.flags.x & kFFLighting) && (p.uniforms.flags.x & kFFTwoSide) ? 1 : 0,
                           pass.depthBias ? 1 : 0, limits.fusedViewport ? 1 : 0};
             if (pass.depthBias) {  // offset_first_tri: units * mrd * 2 in double (D24: mrd = 1 / (2^24 - 1)), then float; or the stage alone
                 p.uniforms.viewportDepth.z = float(double(pass.biasUnits) * (1.0 / double((1 << 24) - 1)) * 2.0);
                 p.uniforms.viewportDepth.w = pass.biasFactor;
             }
-            pass.depthBias = false;  // the geometry shader offsets the points
-            pass.cull = CullMode::None;  // the geometry shader culls (a point has no facing)
+            pass.depthBias = false;  // the geometry shader offsets the points and edges
+            pass.perVertexOffset = false;
+            pass.cull = CullMode::None;  // the geometry shader culls (a point or line has no facing)
             // The points are placed through a Vulkan viewport covering the target with a margin
-            // wider than a point, at w = 1 and depth range [0, 1] (ff_clip_points.geom).
+            // wider than a point, at w = 1 and depth range [0, 1] (ff_clip_points.geom); the edges
+            // through [-S, S]^2, which the points share when a draw has both.
             const float margin = float(ffLegacyPointSize(st.pointSize)) + 8.0f + 0.002f * float(std::max(frame.width, frame.height));
             const float w[4] = {-margin, -margin, float(frame.width) + 2.0f * margin, float(frame.height) + 2.0f * margin};
-            std::copy(w, w + 4, p.clipPointsViewport);
+            const float wl[4] = {-linesScale, -linesScale, 2.0f * linesScale, 2.0f * linesScale};
+            std::copy(clipLines ? wl : w, (clipLines ? wl : w) + 4, p.clipPointsViewport);
             p.clipPointsViewport[4] = 0.0f;
             p.clipPointsViewport[5] = 1.0f;
-            const float hw = w[2] * 0.5f, hh = w[3] * 0.5f;  // lavapipe's get_viewport_xform
-            p.uniforms.pointsViewport = glm::vec4(hw + w[0], hh + w[1], hw, hh);  // not rasterViewport: a line pass of the draw may use that
+            const float hw = p.clipPointsViewport[2] * 0.5f, hh = p.clipPointsViewport[3] * 0.5f;  // lavapipe's get_viewport_xform
+            // not rasterViewport: a line pass of the draw may use that
+            p.uniforms.pointsViewport = glm::vec4(hw + p.clipPointsViewport[0], hh + p.clipPointsViewport[1], hw, hh);
         }
     }
     return p;

@@ -83,6 +83,13 @@ struct RasterPass {
     // shaders/ff_clip_points.geom (Mesa's clip, cull, twoside, flatshade and unfilled stages), drawn
     // under DrawPlan::clipPointsViewport with clip z in [0, w]. gsKey: its specialisation constants.
     bool clipPoints = false;
+    // GL_LINE mode of a draw that needs clipping under a viewport smaller than the target (where
+    // the device has the shader's features): the same stages in its FF_GS_LINES form, which emits
+    // the edges Mesa's unfilled stage draws at GL's window coordinates, under the Vulkan viewport
+    // DrawPlan::clipPointsViewport = [-S, S]^2, so that a wide edge reaches past GL's viewport as
+    // GL's does; the fragment stage replays GL's perspective correction (ff.frag FF_PERSP_REPLAY).
+    bool clipLines = false;
+    bool geometryStage() const { return clipPoints || clipLines; }
     // Draws only the draw's zero-area triangles (DrawPlan::zeroArea), in the mode and with the
     // colour Mesa gives them; every other pass of the draw leaves them out.
     bool zeroArea = false;
@@ -106,7 +113,7 @@ struct DrawPlan {
     bool clipViewport = false;              // FF_CLIP_VIEWPORT module: clip distances at GL's volume
     bool wideViewport = false;              // rasterise under `viewport` instead of the frame's
     float viewport[6] = {0, 0, 0, 0, 0, 1}; // x, y, width, height, min depth, max depth
-    float clipPointsViewport[6] = {0, 0, 0, 0, 0, 1};  // for RasterPass::clipPoints (uniforms.rasterViewport)
+    float clipPointsViewport[6] = {0, 0, 0, 0, 0, 1};  // for RasterPass::clipPoints and clipLines (uniforms.pointsViewport)
     std::vector<RasterPass> passes;
 };
 
