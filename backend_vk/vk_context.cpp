@@ -201,6 +201,10 @@ Status VkContext::checkDevice(Vk& vk) {
     // mapping does (shaders/ff_clip_points.geom); without these features point mode is lavapipe's.
     limits.fusedViewport = cpuHasFma();
     limits.clipPointsShader = f2.features.geometryShader && f2.features.shaderTessellationAndGeometryPointSize && f2.features.shaderFloat64;
+    // The same for glPolygonMode(GL_LINE) (RasterPass::clipLines), with depth clamping in place of
+    // depth clipping: GL does not clip an edge again after the clipper, whose new vertices may lie
+    // a rounding past the near or far plane.
+    limits.clipLinesShader = limits.clipPointsShader && f2.features.depthClamp;
     // Optional: line stipple routes a fill pass through lavapipe's draw-module pipeline
     // (RasterPass::perVertexOffset); without it such passes are offset by the triangle setup.
     limits.perVertexOffset = lrF.stippledBresenhamLines == VK_TRUE;
@@ -237,6 +241,7 @@ Status VkContext::createDevice(Vk& vk) {
     on.features.geometryShader = limits.clipPointsShader ? VK_TRUE : VK_FALSE;
     on.features.shaderTessellationAndGeometryPointSize = limits.clipPointsShader ? VK_TRUE : VK_FALSE;
     on.features.shaderFloat64 = limits.clipPointsShader ? VK_TRUE : VK_FALSE;
+    on.features.depthClamp = limits.clipLinesShader ? VK_TRUE : VK_FALSE;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     qci.queueFamilyIndex = queueFamily;

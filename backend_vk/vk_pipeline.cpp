@@ -119,6 +119,10 @@ void fillFixedState(const PipelineKey& key, FixedState& s) {
     s.rs.frontFace = key.frontFace == core::FrontFace::CCW ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
     s.rs.lineWidth = key.lineWidth;
     s.rs.depthBiasEnable = key.depthBias ? VK_TRUE : VK_FALSE;  // factors: vkCmdSetDepthBias per draw
+    // The clip-lines stage writes GL's window z, which its clipper may leave a rounding outside
+    // [0, 1]: no depth clipping then (GL draws the edge as it is), and the fragment depth is
+    // clamped to [0, 1] as llvmpipe clamps it for a D24 target.
+    s.rs.depthClampEnable = key.clipLines ? VK_TRUE : VK_FALSE;
 
     s.ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
     s.ds.depthTestEnable = key.depthTest ? VK_TRUE : VK_FALSE;

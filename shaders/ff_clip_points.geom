@@ -174,7 +174,9 @@ void emitPoint(int v, float z, vec4 front) {
 // [-S, S]^2 (u.pointsViewport = (0, 0, S, S)), its varyings premultiplied by 1 / w (FF_GS_LINES).
 void emitVertex(int v, float z, vec4 colour) {
     precise vec2 ndc = W[v].xy / u.pointsViewport.zw;
-    gl_Position = vec4(ndc, clamp(z, 0.0, 1.0), 1.0);
+    // GL's z as it is (the pipeline clamps depth instead of clipping it); a zero-area triangle's
+    // NaN (at all three vertices) becomes 0 as llvmpipe stores it
+    gl_Position = vec4(ndc, isnan(z) ? 0.0 : z, 1.0);
     gl_PointSize = 1.0;
 #ifdef FF_FLAT
     const vec4 c = colour;

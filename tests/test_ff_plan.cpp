@@ -186,7 +186,7 @@ TEST(PlanViewport, ClippedLineModeEdgesPastASubViewportComeOutOfTheGeometryStage
     Frame f = frameOf(concat({kOutside, kFront}), st);
     f.viewport = {16, 16, 32, 32};
     DeviceLimits lim = limits();
-    lim.clipPointsShader = true;
+    lim.clipPointsShader = lim.clipLinesShader = true;
     const DrawPlan p = planDraw(f, 0, lim);
     ASSERT_EQ(p.passes.size(), 1u);
     EXPECT_TRUE(p.passes[0].clipLines);

@@ -327,7 +327,7 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
     const Viewport gv = frame.effectiveViewport();
     const bool coversTarget = gv.x <= 0 && gv.y <= 0 && gv.x + gv.width >= frame.width && gv.y + gv.height >= frame.height;
     const bool lineMode = polygons && (front == PolygonMode::Line || back == PolygonMode::Line);
-    const float linesScale = limits.clipPointsShader && lineMode && !coversTarget && anyOutsideClipVolume(*d.mesh, p.uniforms)
+    const float linesScale = limits.clipLinesShader && lineMode && !coversTarget && anyOutsideClipVolume(*d.mesh, p.uniforms)
                                  ? clipLinesScale(frame, limits, st.lineWidth) : 0.0f;
     const bool clipLines = linesScale > 0.0f;
     // Zero-area triangles of unfilled draws. Mesa's cull stage computes the determinant of every

@@ -44,6 +44,7 @@ struct DeviceLimits {
     float maxViewport[2] = {0.0f, 0.0f};     // maxViewportDimensions
     float viewportBounds[2] = {0.0f, 0.0f};  // viewportBoundsRange
     bool clipPointsShader = false;           // geometryShader + its gl_PointSize + shaderFloat64: RasterPass::clipPoints possible
+    bool clipLinesShader = false;            // those and depthClamp (GL draws an edge whose clipped end is a hair past the near plane): RasterPass::clipLines
     bool perVertexOffset = false;            // stippledBresenhamLines: RasterPass::perVertexOffset possible
     // The draw module's vertex stage maps to the viewport with llvm.fmuladd, which is one rounding
     // where gallivm enables FMA (a CPU that has it): the clip-points geometry shader must do the same.
