@@ -50,6 +50,7 @@ struct FuzzArgs {
     int maxFindings = 20;        // per job: written and shrunk; later ones are only counted
     bool quiet = false;
     std::string shrinkFile;      // --shrink FILE: shrink an existing case instead of generating
+    std::vector<std::string> focus;  // --focus: only the stream's frames that exercise every one of these features
     int job = -1;                // internal: this process is job K of --jobs
 };
 
@@ -180,16 +181,36 @@ int runJob(const FuzzArgs& a, int job, int jobs, Tally& t) {
     const double budget = a.count ? 1e18 : (a.seconds > 0 ? a.seconds : 60.0);
     auto lastProgress = start;
     std::uint64_t sinceFresh = 0;
-    for (std::uint64_t i = std::uint64_t(job); a.count == 0 || i < a.count; i += std::uint64_t(jobs)) {
+    // Without --focus job k takes stream frames k, k + jobs, ...; with it, the frames of the stream
+    // that exercise every focus feature are numbered in order and dealt out the same way (--count
+    // counts those), so a seed gives the same frames either way.
+    const bool focused = !a.focus.empty();
+    std::uint64_t matched = 0, sinceMatch = 0;
+    for (std::uint64_t i = focused ? 0 : std::uint64_t(job); focused || a.count == 0 || i < a.count; i += focused ? 1 : std::uint64_t(jobs)) {
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
         if (elapsed >= budget) break;
+        core::fuzz::Generated g = core::fuzz::generateCase(a.seed, i, a.modelShare);
+        if (focused) {
+            bool all = true;
+            for (const std::string& f : a.focus) all = all && std::find(g.features.begin(), g.features.end(), f) != g.features.end();
+            if (!all) {
+                if (++sinceMatch > 200000) {
+                    std::fprintf(stderr, "lockstep fuzz: no frame among 200000 exercises every --focus feature together\n");
+                    return kBadInput;
+                }
+                continue;
+            }
+            sinceMatch = 0;
+            const std::uint64_t k = matched++;
+            if (a.count && k >= a.count) break;
+            if (k % std::uint64_t(jobs) != std::uint64_t(job)) continue;
+        }
         // Every frame brings new meshes, textures and pipeline keys, which both backends cache for
         // the life of the backend: start fresh ones now and then so a long run stays flat in memory.
         if (++sinceFresh > kFramesPerBackend) {
             sinceFresh = 1;
             if (const int rc = makePair(driver, p); rc != kOk) return rc;
         }
-        core::fuzz::Generated g = core::fuzz::generateCase(a.seed, i, a.modelShare);
         const Outcome o = runCase(p, g.doc);
         t.frames++;
         for (const auto& f : g.features) t.features[f]++;
@@ -206,7 +227,9 @@ int runJob(const FuzzArgs& a, int job, int jobs, Tally& t) {
                 std::string where;
                 if (so.kind == Outcome::Differ) where = describeDisagreement(so.parsed.frame, so.gl, so.vk, so.cmp, p.gl.get(), p.vk.get());
                 const std::string file = a.out + "/s" + std::to_string(a.seed) + "_" + std::to_string(i) + ".json";
-                small["description"] = "Found by `lockstep fuzz --seed " + std::to_string(a.seed) + "` at frame " + std::to_string(i) +
+                std::string how = "--seed " + std::to_string(a.seed);
+                for (const std::string& f : a.focus) how += " --focus " + f;
+                small["description"] = "Found by `lockstep fuzz " + how + "` at frame " + std::to_string(i) +
                                        " and shrunk: " + (so.kind == Outcome::Differ ? so.message : so.message);
                 std::string text = small.dump(2) + "\n";
                 if (core::Status s = core::writeFileWhole(file, text); !s) std::fprintf(stderr, "lockstep fuzz: %s\n", s.message().c_str());
@@ -251,6 +274,11 @@ int printBar(double fraction, std::uint64_t frames, std::uint64_t found, double 
 int summary(const FuzzArgs& a, const Tally& t, double elapsed) {
     std::printf("fuzz   seed %llu, %d job%s, %.0f s, %llu frames (%.1f per second), GL driver %s\n", (unsigned long long)a.seed, a.jobs,
                 a.jobs == 1 ? "" : "s", elapsed, (unsigned long long)t.frames, elapsed > 0 ? double(t.frames) / elapsed : 0.0, a.glDriver.c_str());
+    if (!a.focus.empty()) {
+        std::string list;
+        for (const std::string& f : a.focus) list += (list.empty() ? "" : ", ") + f;
+        std::printf("focus  %s (only the frames of the stream that exercise all of them)\n", list.c_str());
+    }
     std::printf("tried  frames per feature:\n");
     std::vector<std::string> names = core::fuzz::featureNames();
     for (const auto& [f, n] : t.features)
@@ -279,6 +307,7 @@ int summary(const FuzzArgs& a, const Tally& t, double elapsed) {
     all["seconds"] = elapsed;
     all["jobs"] = a.jobs;
     all["glDriver"] = a.glDriver;
+    if (!a.focus.empty()) all["focus"] = a.focus;
     (void)core::writeFileWhole(a.out + "/summary.json", all.dump(2) + "\n");
     std::printf("wrote  %s/summary.json%s\n", a.out.c_str(), t.findings.empty() ? "" : " and the shrunk cases (run them with `lockstep conform FILE`)");
     if (t.invalid) return kFailure;
@@ -320,6 +349,13 @@ int run(const FuzzArgs& a) {
     if (a.jobs < 1 || a.jobs > 64) { std::fprintf(stderr, "lockstep fuzz: --jobs must be 1..64\n"); return kBadInput; }
     if (!(a.seconds >= 0) || a.seconds > 7 * 86400) { std::fprintf(stderr, "lockstep fuzz: --seconds must be 0..604800\n"); return kBadInput; }
     if (!(a.modelShare >= 0 && a.modelShare <= 1)) { std::fprintf(stderr, "lockstep fuzz: --model-share must be 0..1\n"); return kBadInput; }
+    for (const std::string& f : a.focus) {
+        const std::vector<std::string>& names = core::fuzz::featureNames();
+        if (std::find(names.begin(), names.end(), f) == names.end()) {
+            std::fprintf(stderr, "lockstep fuzz: --focus '%s': not a feature the generator counts (the summary's list names them)\n", f.c_str());
+            return kBadInput;
+        }
+    }
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
     if (ec) { std::fprintf(stderr, "lockstep fuzz: --out '%s': cannot create folder (%s)\n", a.out.c_str(), ec.message().c_str()); return kBadInput; }
@@ -343,6 +379,7 @@ int run(const FuzzArgs& a) {
                                          "--job", std::to_string(k), "--out", a.out, "--gl-driver", a.glDriver,
                                          "--model-share", std::to_string(a.modelShare), "--shrink-seconds", std::to_string(a.shrinkSeconds),
                                          "--max-findings", std::to_string(a.maxFindings)};
+        for (const std::string& f : a.focus) { argv.push_back("--focus"); argv.push_back(f); }
         if (a.count) { argv.push_back("--count"); argv.push_back(std::to_string(a.count)); }
         else { argv.push_back("--seconds"); argv.push_back(std::to_string(budget)); }
         const pid_t pid = ::fork();
@@ -407,6 +444,7 @@ void addFuzz(CLI::App& app, int& result) {
     cmd->add_option("--max-findings", a->maxFindings, "findings per job to shrink and write (later ones are counted)")->capture_default_str();
     cmd->add_flag("--quiet", a->quiet, "no progress bar");
     cmd->add_option("--shrink", a->shrinkFile, "shrink this case file (one that disagrees) instead of generating frames");
+    cmd->add_option("--focus", a->focus, "only frames that exercise this feature (repeatable: all of them; names as in the summary), e.g. polygon-mode:GL_LINE");
     cmd->add_option("--job", a->job, "internal: run as job K of --jobs")->group("");
     cmd->callback([a, &result] { result = run(*a); });
 }
