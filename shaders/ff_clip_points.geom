@@ -159,12 +159,25 @@ void emitPoint(int v, float z, vec4 front) {
     if (any(greaterThan(abs(ndc), vec2(0.999)))) return;  // beyond the margin: no pixel of it is in the target
     gl_Position = vec4(ndc, clamp(z, 0.0, 1.0), 1.0);
     gl_PointSize = float(kPointSize);
-    vFront = front;
+    // llvmpipe's point setup premultiplies a perspective varying by the point's 1 / w and its
+    // fragment stage multiplies by rcp(1 / w) (point_persp_coeff, lp_bld_interp.c): GL's point
+    // takes value * oow * (1 / oow), a rounding off the value (1 LSB at some). At w = 1 lavapipe's
+    // leaves it as it is, so the rounding is made here. Flat varyings are constant: no rounding.
+    precise float rw = 1.0 / O[v];
+#ifdef FF_FLAT
+    const vec4 c = front;
+#else
+    precise vec4 c = front * O[v];
+    c = c * rw;
+#endif
+    vFront = c;
 #ifdef FF_TWO_SIDE
-    vBack = front;  // gl_FrontFacing is true for points: the colour is chosen here
+    vBack = c;  // gl_FrontFacing is true for points: the colour is chosen here
 #endif
 #ifdef FF_TEXTURED
-    vTexcoord = T[v];
+    precise vec4 t = T[v] * O[v];
+    t = t * rw;
+    vTexcoord = t;
 #endif
     EmitVertex();
     EndPrimitive();
