@@ -67,6 +67,25 @@ foreach(f ${case_sources})
 endforeach()
 add_test(NAME lint.cases COMMAND lockstep lint ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 
+# The fuzzer on the classes its default stream reaches least often (about one frame in 20 each):
+# `lockstep fuzz --focus` draws only the frames that have every named feature, and exits 1 on any
+# disagreement (it writes the shrunk case into test-output/fuzz-*). Agreement, not memory: not in
+# the sanitizer build.
+if(NOT LOCKSTEP_SANITIZE)
+  foreach(focus "line_mode_clipped;polygon-mode:GL_LINE;clip:reaches-outside;viewport:sub-rectangle"
+                "point_mode_smooth;polygon-mode:GL_POINT;color:per-vertex;projection:frustum")
+    list(GET focus 0 fname)
+    list(SUBLIST focus 1 -1 features)
+    set(fargs)
+    foreach(f ${features})
+      list(APPEND fargs --focus ${f})
+    endforeach()
+    add_test(NAME fuzz.focus.${fname}
+             COMMAND lockstep fuzz --seed 11 --count 24 --quiet ${fargs} --out ${CMAKE_BINARY_DIR}/test-output/fuzz-${fname})
+    set_tests_properties(fuzz.focus.${fname} PROPERTIES ENVIRONMENT "${_env}")
+  endforeach()
+endif()
+
 # The viewer's window-free state: camera [C], key bindings, scripts, the Frame it builds.
 add_executable(lockstep_viewer_tests test_camera.cpp test_viewer.cpp)
 target_link_libraries(lockstep_viewer_tests PRIVATE lockstep_viewer lockstep_core GTest::gtest_main)
