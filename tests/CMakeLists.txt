@@ -67,7 +67,7 @@ foreach(f ${case_sources})
 endforeach()
 add_test(NAME lint.cases COMMAND lockstep lint ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 
-# The fuzzer on the classes its default stream reaches least often (about one frame in 20 each):
+# The fuzzer on two classes its default stream reaches rarely (clipped polygon-mode edges and points):
 # `lockstep fuzz --focus` draws only the frames that have every named feature, and exits 1 on any
 # disagreement (it writes the shrunk case into test-output/fuzz-*). Agreement, not memory: not in
 # the sanitizer build.
