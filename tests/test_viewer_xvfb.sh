@@ -18,7 +18,9 @@ read -r -t 20 num <"$fifo" || { echo "test_viewer_xvfb: Xvfb did not start"; exi
 export DISPLAY=":$num"
 if [ $wm = 1 ]; then
   printf 'RandomPlacement\nUsePPosition "on"\nNoTitle\n' >"$rc"
-  twm -f "$rc" >/dev/null 2>&1 &
+  # In the C locale: under a UTF-8 one twm asks for a fontset that a bare Xvfb (no xfonts
+  # packages) cannot give, and exits ("unable to open fontset"); it draws no text here anyway.
+  LC_ALL=C twm -f "$rc" >/dev/null 2>&1 &
   wpid=$!
   # Running once it has selected SubstructureRedirect on the root window (xprop shows no sign of
   # that, so give it a moment and check that it is still alive).
