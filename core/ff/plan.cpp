@@ -430,7 +430,8 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
             const float margin = float(ffLegacyPointSize(st.pointSize)) + 8.0f + 0.002f * float(std::max(frame.width, frame.height));
             const float w[4] = {-margin, -margin, float(frame.width) + 2.0f * margin, float(frame.height) + 2.0f * margin};
             const float wl[4] = {-linesScale, -linesScale, 2.0f * linesScale, 2.0f * linesScale};
-            std::copy(clipLines ? wl : w, (clipLines ? wl : w) + 4, p.clipPointsViewport);
+            const float* vp = clipLines ? wl : w;  // (a pointer, not a conditional array: see shaders/shaders.cpp)
+            std::copy(vp, vp + 4, p.clipPointsViewport);
             p.clipPointsViewport[4] = 0.0f;
             p.clipPointsViewport[5] = 1.0f;
             const float hw = p.clipPointsViewport[2] * 0.5f, hh = p.clipPointsViewport[3] * 0.5f;  // lavapipe's get_viewport_xform
