@@ -299,13 +299,18 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     // --- 9. graphics pipeline for one render-state key (created lazily, cached): fixed state plus
     //        the shaders' specialisation constants (Mesa's fixed-function program key) ---
     using namespace core::ff;
-    VkSpecializationMapEntry vEntries[kSpecVertexCount], fEntries[kSpecCount - kSpecVertexCount];
+    // The vertex stage's constants: the key's, then whether the draw module's viewport mapping is
+    // fused (a device property, not part of the key: ff.vert's legacy point placement replays it).
+    VkSpecializationMapEntry vEntries[kSpecVertexCount + 1], fEntries[kSpecCount - kSpecVertexCount];
     for (int i = 0; i < kSpecVertexCount; ++i) vEntries[i] = {kSpecIds[i], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
+    vEntries[kSpecVertexCount] = {FF_SPEC_FUSED_VIEWPORT, uint32_t(kSpecCount * sizeof(int32_t)), sizeof(int32_t)};
     for (int i = kSpecVertexCount; i < kSpecCount; ++i)
         fEntries[i - kSpecVertexCount] = {kSpecIds[i], uint32_t(i * sizeof(int32_t)), sizeof(int32_t)};
     // The clip-points pipeline: the vertex stage passes the clip position on (no point placement),
     // the geometry stage gets the point size and its own key, the fragment stage has no edge flags.
-    FFKey vKey = key.spec;
+    std::int32_t vKey[kSpecCount + 1];
+    std::copy(key.spec.begin(), key.spec.end(), vKey);
+    vKey[kSpecCount] = ctx_->limits.fusedViewport ? 1 : 0;
     if (key.clipPoints) { vKey[kSpecPointSize] = 0; vKey[kSpecPolygonPoints] = 0; }
     // The point size, then RasterPass::gsKey in FF_SPEC_GS_* order.
     constexpr uint32_t kG = 1 + uint32_t(std::tuple_size_v<decltype(key.gsSpec)>);
@@ -314,7 +319,7 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     const uint32_t gIds[kG] = {FF_SPEC_POINT_SIZE, FF_SPEC_GS_CULL, FF_SPEC_GS_FACES, FF_SPEC_GS_FRONT_CCW, FF_SPEC_GS_TWO_SIDE, FF_SPEC_GS_OFFSET, FF_SPEC_GS_FUSED};
     VkSpecializationMapEntry gEntries[kG];
     for (uint32_t i = 0; i < kG; ++i) gEntries[i] = {gIds[i], uint32_t(i * sizeof(std::int32_t)), sizeof(std::int32_t)};
-    VkSpecializationInfo vSpec{uint32_t(kSpecVertexCount), vEntries, sizeof(FFKey), vKey.data()};
+    VkSpecializationInfo vSpec{uint32_t(kSpecVertexCount + 1), vEntries, sizeof(vKey), vKey};
     VkSpecializationInfo fSpec{uint32_t(kSpecCount - kSpecVertexCount), fEntries, sizeof(FFKey), key.spec.data()};
     VkSpecializationInfo gSpec{kG, gEntries, sizeof(gData), gData};
     const unsigned fragVariant = key.clipPoints ? (key.variant & ~unsigned(shaders::kFFVariantEdgeFlags)) : key.variant;

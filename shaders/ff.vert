@@ -100,6 +100,7 @@ layout(constant_id = FF_SPEC_VERTEX_COLOR) const bool kVertColor = false;    // 
 layout(constant_id = FF_SPEC_TEX_MATRIX) const bool kTexMatrix = false;    // texture matrix not identity (Mesa's texmat_enabled)
 layout(constant_id = FF_SPEC_POINT_SIZE) const int kPointSize = 0;         // > 0: legacy GL point of this integer size
 layout(constant_id = FF_SPEC_POLYGON_POINTS) const bool kPolygonPoints = false; // the points are glPolygonMode(GL_POINT) vertices
+layout(constant_id = FF_SPEC_FUSED_VIEWPORT) const bool kFusedViewport = false; // the draw module's a * b + c is fused
 
 #ifdef FF_CLIP_VIEWPORT
 // Wide lines reach past GL's viewport (GL clips the segment, then draws its full width, and does
@@ -244,6 +245,47 @@ void light(const int i, const int kind, const vec3 n, const vec4 eye, inout vec4
     if (kTwo) bfc0 = shade(i, 1, hasAtt, att, dots, bfc0);
 }
 
+// a * b + c with one rounding, as the draw module's viewport mapping computes it where gallivm
+// enables FMA (lp_build_fmuladd: llvm.fmuladd; kFusedViewport, DeviceLimits::fusedViewport), else
+// a product and a sum. GLSL's fma() cannot give it: llvmpipe lowers ffma to a multiply and an add.
+// Float only (ff.vert may not need shaderFloat64): Dekker's exact product p + e, TwoSum of c and p
+// (th + tl), tl + e rounded to odd, then one rounding to nearest: Boldo and Melquiond's emulated
+// FMA. Checked against fmaf() on 4e8 inputs, window mappings and cancellations among them
+// (tests/test_fused_mad.cpp runs the same steps in C++). Outside |a|, |b| < 1e30 the split could
+// overflow; no point inside the clip volume gets there, so that falls back to the unfused form.
+float fusedMad(float a, float b, float c) {
+    precise float p = a * b;
+    if (!kFusedViewport || !(abs(a) < 1e30 && abs(b) < 1e30)) {
+        precise float r = p + c;
+        return r;
+    }
+    precise float ca = 4097.0 * a;
+    precise float ah = ca - (ca - a);
+    precise float al = a - ah;
+    precise float cb = 4097.0 * b;
+    precise float bh = cb - (cb - b);
+    precise float bl = b - bh;
+    precise float e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;  // a * b = p + e exactly
+    precise float th = c + p;
+    precise float bb = th - p;
+    precise float tl = (p - (th - bb)) + (c - bb);                   // c + p = th + tl exactly
+    precise float v = tl + e;
+    precise float b2 = v - tl;
+    precise float err = (tl - (v - b2)) + (e - b2);                  // tl + e = v + err exactly
+    uint bits = floatBitsToUint(v);
+    if (err != 0.0 && (bits & 1u) == 0u) {                            // round tl + e to odd
+        if (v == 0.0) bits = err > 0.0 ? 1u : 0x80000001u;
+        else bits = ((err > 0.0) == (v > 0.0)) ? bits + 1u : bits - 1u;
+    }
+    precise float z = th + uintBitsToFloat(bits);
+    return z;
+}
+
+// GL's window x, y of a vertex from its normalised device coordinates.
+vec2 viewportMap(vec2 ndc) {
+    return vec2(fusedMad(ndc.x, u.viewport.z, u.viewport.x), fusedMad(ndc.y, u.viewport.w, u.viewport.y));
+}
+
 // Legacy GL points (llvmpipe lp_setup_point.c, non-sprite rules): the size is an integer and the
 // square's pixels follow from the centre snapped to 1/256 pixel. Vulkan rasterises a point as a
 // square of gl_PointSize around the position, so the position is moved to the centre of GL's
@@ -251,7 +293,7 @@ void light(const int i, const int kind, const vec3 n, const vec4 eye, inout vec4
 vec4 legacyPoint(vec4 clip) {
     precise float invW = 1.0 / clip.w;
     precise vec2 ndc = clip.xy * invW;
-    precise vec2 win = ndc * u.viewport.zw + u.viewport.xy;   // draw module: x * (1/w) * scale + translate
+    const vec2 win = viewportMap(ndc);                          // draw module: x * (1/w) * scale + translate
     const int n = kPointSize;
     ivec2 fx = ivec2(roundEven(win * 256.0));                 // subpixel_snap (FIXED_ORDER 8)
     ivec2 p0;
@@ -275,7 +317,7 @@ vec4 legacyPoint(vec4 clip) {
 vec4 nudgedPoint(vec4 clip) {
     precise float invW = 1.0 / clip.w;
     precise vec2 ndc = clip.xy * invW;
-    precise vec2 win = ndc * u.viewport.zw + u.viewport.xy;
+    const vec2 win = viewportMap(ndc);
     const ivec2 fx = ivec2(roundEven(win * 256.0));
     const int edge = (kPointSize & 1) != 0 ? 0 : 128;
     const bvec2 onEdge = equal(fx & 255, ivec2(edge));

@@ -2,7 +2,9 @@ include(GoogleTest)
 
 # CPU-only unit tests.
 add_executable(lockstep_unit_tests test_math.cpp test_image.cpp test_scene.cpp test_geometry.cpp test_core_headers.cpp
-  test_models.cpp test_animation.cpp test_gltf.cpp test_3ds.cpp test_ff_primitives.cpp test_ff_plan.cpp test_fuzz_case.cpp)
+  test_models.cpp test_animation.cpp test_gltf.cpp test_3ds.cpp test_ff_primitives.cpp test_ff_plan.cpp test_fuzz_case.cpp test_fused_mad.cpp)
+# Exact float transforms: no step may be fused (GNU C++ contracts a * b + c by default).
+set_source_files_properties(test_fused_mad.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(lockstep_unit_tests PRIVATE lockstep_core GTest::gtest_main)
 # Tests that use ../shared/testdata find it through LOCKSTEP_TESTDATA (default: beside the checkout)
 # and skip with a message when it is absent.

@@ -39,6 +39,7 @@
 #define FF_SPEC_TEX_MATRIX 21       // texture matrix not identity (Mesa's texmat_enabled)
 #define FF_SPEC_POINT_SIZE 22       // > 0: legacy GL point of this integer size
 #define FF_SPEC_POLYGON_POINTS 23   // the points are glPolygonMode(GL_POINT) vertices
+#define FF_SPEC_FUSED_VIEWPORT 24   // the draw module's viewport mapping is one fused multiply-add (DeviceLimits::fusedViewport; not in FFKey)
 #define FF_SPEC_CURRENT_COLOR 30    // lighting off, no colour array: Mesa reads glColor directly
 #define FF_SPEC_ALPHA_FUNC 31       // -1: no alpha test, else core::CompareFunc
 #define FF_SPEC_TEX_ENV 32          // FF_TEXTURED: 0 GL_MODULATE, 1 GL_REPLACE, 2 GL_DECAL
