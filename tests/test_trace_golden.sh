@@ -6,6 +6,8 @@
 # the instance, device, layouts, shader modules, pipelines, buffers, images and staging uploads in
 # the set-up, then the recorded frame by node, submission and readback (handles named in order).
 # They depend on the GL implementation (Mesa 22.3.6 on Debian 12 here: glGetString's strings).
+# ff.vert's constant 24 (FF_SPEC_FUSED_VIEWPORT) says whether the CPU has FMA, which decides how
+# llvmpipe maps to the window; it is written as 24=F in both, so the goldens hold on either CPU.
 # Regenerate after an intended change, then read the diff before committing:
 #   bash tests/test_trace_golden.sh build/app/lockstep build/test-output/trace-golden . --regenerate
 set -u
@@ -20,6 +22,7 @@ for c in $cases; do
   if ! "$bin" trace "tests/cases/$c.json" --api $api --gl-driver osmesa --format text --out "$out/$name.txt" 2>"$out/$name.log"; then
     echo "FAIL $c: lockstep trace failed"; sed 's/^/  | /' "$out/$name.log"; fails=$((fails+1)); continue
   fi
+  sed -i -E 's/ 24=[01]\]/ 24=F]/g' "$out/$name.txt"
   if [ "$mode" = "--regenerate" ]; then
     cp "$out/$name.txt" "tests/golden/trace_$name.txt"; echo "wrote tests/golden/trace_$name.txt"; continue
   fi
