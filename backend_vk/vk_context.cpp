@@ -1,6 +1,7 @@
 // backend_vk/vk_context.cpp — see vk_context.h. Set-up in the order Vulkan needs it.
 #include "backend_vk/vk_context.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <iterator>
 
@@ -14,9 +15,17 @@ namespace {
 
 // Whether llvmpipe's generated code fuses multiply-adds: gallivm gives LLVM "+fma" when the CPU
 // has it (lp_bld_misc.cpp), so the draw module's llvm.fmuladd in its viewport mapping is one
-// rounding there. The GS replays that (DeviceLimits::fusedViewport).
+// rounding there. ff.vert's legacy points and the GS replay that (DeviceLimits::fusedViewport).
+// Mesa's own override counts (u_cpu_detect.c, check_cpu_caps_override): GALLIUM_OVERRIDE_CPU_CAPS
+// at sse .. sse4.1 clears AVX and with it FMA, which is how a CPU without FMA is simulated here
+// (ctest conform.no-fma). GALLIUM_NOSSE and "nosse" probably leave llvmpipe's float arithmetic to x87 and
+// its extended precision, which no replay here follows (in the one case measured it rounded as the
+// fused form does).
 bool cpuHasFma() {
 #if defined(__x86_64__) || defined(__i386__)
+    if (const char* caps = std::getenv("GALLIUM_OVERRIDE_CPU_CAPS"))
+        for (const char* level : {"sse", "sse2", "sse3", "ssse3", "sse4.1"})
+            if (!std::strcmp(caps, level)) return false;
     return __builtin_cpu_supports("fma");
 #else
     return false;  // not measured on other CPUs: the unfused mapping

@@ -88,6 +88,15 @@ if(NOT LOCKSTEP_SANITIZE)
   endforeach()
 endif()
 
+# The cases on a simulated CPU without FMA (Mesa's GALLIUM_OVERRIDE_CPU_CAPS=sse4.1 clears AVX and
+# FMA for llvmpipe and lavapipe, and backend_vk reads it too): llvmpipe's window mapping is then a
+# product and a sum, which ff.vert's legacy points and the clip-points geometry stage must follow.
+# Agreement, not memory: not in the sanitizer build.
+if(NOT LOCKSTEP_SANITIZE)
+  add_test(NAME conform.no-fma COMMAND lockstep conform ${CMAKE_CURRENT_SOURCE_DIR}/cases --jobs 2)
+  set_tests_properties(conform.no-fma PROPERTIES ENVIRONMENT "GALLIUM_OVERRIDE_CPU_CAPS=sse4.1;${_env}")
+endif()
+
 # The viewer's window-free state: camera [C], key bindings, scripts, the Frame it builds.
 add_executable(lockstep_viewer_tests test_camera.cpp test_viewer.cpp)
 target_link_libraries(lockstep_viewer_tests PRIVATE lockstep_viewer lockstep_core GTest::gtest_main)
