@@ -250,8 +250,8 @@ void light(const int i, const int kind, const vec3 n, const vec4 eye, inout vec4
 // a product and a sum. GLSL's fma() cannot give it: llvmpipe lowers ffma to a multiply and an add.
 // Float only (ff.vert may not need shaderFloat64): Dekker's exact product p + e, TwoSum of c and p
 // (th + tl), tl + e rounded to odd, then one rounding to nearest: Boldo and Melquiond's emulated
-// FMA. Checked against fmaf() on 4e8 inputs, window mappings and cancellations among them
-// (tests/test_fused_mad.cpp runs the same steps in C++). Outside |a|, |b| < 1e30 the split could
+// FMA. tests/test_fused_mad.cpp runs the same steps in C++ against std::fma on 12 million inputs,
+// window mappings and cancellations among them. Outside |a|, |b| < 1e30 the split could
 // overflow; no point inside the clip volume gets there, so that falls back to the unfused form.
 float fusedMad(float a, float b, float c) {
     precise float p = a * b;
