@@ -424,20 +424,22 @@ DrawPlan planDraw(const Frame& frame, std::size_t index, const DeviceLimits& lim
             pass.depthBias = false;  // the geometry shader offsets the points and edges
             pass.perVertexOffset = false;
             pass.cull = CullMode::None;  // the geometry shader culls (a point or line has no facing)
-            // The points are placed through a Vulkan viewport covering the target with a margin
-            // wider than a point, at w = 1 and depth range [0, 1] (ff_clip_points.geom); the edges
-            // through [-S, S]^2, which the points share when a draw has both.
-            const float margin = float(ffLegacyPointSize(st.pointSize)) + 8.0f + 0.002f * float(std::max(frame.width, frame.height));
-            const float w[4] = {-margin, -margin, float(frame.width) + 2.0f * margin, float(frame.height) + 2.0f * margin};
-            const float wl[4] = {-linesScale, -linesScale, 2.0f * linesScale, 2.0f * linesScale};
-            const float* vp = clipLines ? wl : w;  // (a pointer, not a conditional array: see shaders/shaders.cpp)
-            std::copy(vp, vp + 4, p.clipPointsViewport);
-            p.clipPointsViewport[4] = 0.0f;
-            p.clipPointsViewport[5] = 1.0f;
-            const float hw = p.clipPointsViewport[2] * 0.5f, hh = p.clipPointsViewport[3] * 0.5f;  // lavapipe's get_viewport_xform
-            // not rasterViewport: a line pass of the draw may use that
-            p.uniforms.pointsViewport = glm::vec4(hw + p.clipPointsViewport[0], hh + p.clipPointsViewport[1], hw, hh);
         }
+    }
+    if (std::any_of(p.passes.begin(), p.passes.end(), [](const RasterPass& r) { return r.geometryStage(); })) {
+        // The points are placed through a Vulkan viewport covering the target with a margin
+        // wider than a point, at w = 1 and depth range [0, 1] (ff_clip_points.geom); the edges
+        // through [-S, S]^2, which the points share when a draw has both.
+        const float margin = float(ffLegacyPointSize(st.pointSize)) + 8.0f + 0.002f * float(std::max(frame.width, frame.height));
+        const float w[4] = {-margin, -margin, float(frame.width) + 2.0f * margin, float(frame.height) + 2.0f * margin};
+        const float wl[4] = {-linesScale, -linesScale, 2.0f * linesScale, 2.0f * linesScale};
+        const float* vp = clipLines ? wl : w;  // (a pointer, not a conditional array: see shaders/shaders.cpp)
+        std::copy(vp, vp + 4, p.clipPointsViewport);
+        p.clipPointsViewport[4] = 0.0f;
+        p.clipPointsViewport[5] = 1.0f;
+        const float hw = p.clipPointsViewport[2] * 0.5f, hh = p.clipPointsViewport[3] * 0.5f;  // lavapipe's get_viewport_xform
+        // not rasterViewport: a line pass of the draw may use that
+        p.uniforms.pointsViewport = glm::vec4(hw + p.clipPointsViewport[0], hh + p.clipPointsViewport[1], hw, hh);
     }
     return p;
 }
