@@ -5,7 +5,10 @@
 // start-up is timed alone. Then, per workload: every child builds it (bench/workloads.h), runs the
 // warm-up repetitions, and the timed repetitions go round-robin over the children (the starting
 // child rotates every repetition), so only one process renders at any moment and slow drifts of the
-// machine hit every configuration alike. A child answers on fd 3, one line per command:
+// machine hit every configuration alike. The models and their raster bounds run in --processes
+// rounds of fresh children (the sweeps in the first only), their --model-reps shared out, and
+// their repetitions are kept so that report.cpp can compare configurations round by round.
+// A child answers on fd 3, one line per command:
 //   -> (start)     ready \t create_ms \t api \t renderer \t driver      | error \t message
 //   -> load NAME   loaded \t triangles \t draws \t pixels               | error \t message
 //   -> rep         rep \t eval \t draw \t read \t issue \t wait \t copy \t convert \t minflt
@@ -345,7 +348,7 @@ struct BenchArgs {
     bool quick = false;
     std::string out = "out/bench";
     std::vector<std::string> models, sweeps, workloads, configs, threads;
-    int reps = 0, warmup = -1;
+    int reps = 0, warmup = -1, modelReps = 0, processes = 0;
     double timeout = 300;
     std::string doc, profile = "bench/perf-profile.md", notes = "bench/performance-notes.md", from, child;
     bool noPlots = false;
@@ -403,7 +406,12 @@ int runParent(const BenchArgs& a) {
     if (names.empty()) { std::fprintf(stderr, "lockstep bench: no workload left after --models / --sweeps\n"); return kBadInput; }
     const int reps = a.reps > 0 ? a.reps : (a.quick ? 3 : 15);
     const int warmup = a.warmup >= 0 ? a.warmup : (a.quick ? 1 : 3);
-    if (reps > 10000 || warmup > 1000) { std::fprintf(stderr, "lockstep bench: --reps must be 1..10000, --warmup 0..1000\n"); return kBadInput; }
+    // The models are the headline comparison and cheap (a few ms a frame): they get more
+    // repetitions than the sweeps, so that their per-model ratios are tight (paired_ratios).
+    const int modelReps = a.modelReps > 0 ? a.modelReps : (a.quick ? reps : std::max(reps, 61));
+    const int processes = a.processes > 0 ? a.processes : (a.quick ? 1 : 3);
+    if (processes > 100) { std::fprintf(stderr, "lockstep bench: --processes must be 1..100\n"); return kBadInput; }
+    if (reps > 10000 || warmup > 1000 || modelReps > 10000) { std::fprintf(stderr, "lockstep bench: --reps and --model-reps must be 1..10000, --warmup 0..1000\n"); return kBadInput; }
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
     if (ec) { std::fprintf(stderr, "lockstep bench: --out '%s': cannot create folder (%s)\n", a.out.c_str(), ec.message().c_str()); return kOutput; }
@@ -415,7 +423,7 @@ int runParent(const BenchArgs& a) {
         env[k] = std::getenv(k) ? std::getenv(k) : "";
 
     Json results = {{"lockstep", LOCKSTEP_VERSION}, {"git", commitDescribe()}, {"date", utcNow()}, {"quick", a.quick},
-                    {"reps", reps}, {"warmup", warmup}, {"threads", threads}, {"env", env},
+                    {"reps", reps}, {"model_reps", modelReps}, {"processes", processes}, {"warmup", warmup}, {"threads", threads}, {"env", env},
                     {"machine", {{"cpu", cpuModel()}, {"cpus", int(::sysconf(_SC_NPROCESSORS_ONLN))}, {"loadavg_start", readFirstLine("/proc/loadavg")}}},
                     {"configs", Json::array()}, {"workloads", Json::array()}, {"results", Json::array()}};
     for (const auto& i : infos)
@@ -423,56 +431,77 @@ int runParent(const BenchArgs& a) {
 
     const auto start = Clock::now();
     bool anyError = false;
+    struct Acc { std::vector<double> eval, draw, read, both, issue, wait, copy, convert, faults; double first = -1; Json counts; std::string error; };
     for (std::size_t ti = 0; ti < threads.size(); ++ti) {
         const int t = threads[ti];
         // Thread counts after the first run the models and the 512x512 floor only.
         std::vector<std::size_t> todo;
         for (std::size_t i = 0; i < names.size(); ++i)
             if (ti == 0 || infos[i].group == "model" || names[i] == "floor/512x512") todo.push_back(i);
-        std::vector<Child> kids(configs.size());
-        for (std::size_t k = 0; k < configs.size(); ++k) {
-            kids[k].config = configs[k];
-            if (!startChild(kids[k], t, a.timeout)) {
-                std::fprintf(stderr, "lockstep bench: %s (LP_NUM_THREADS=%d) did not start: %s\n", configs[k].name.c_str(), t, kids[k].error.c_str());
-                anyError = true;
-                results["configs"].push_back({{"config", configs[k].name}, {"label", configs[k].label}, {"threads", t}, {"error", kids[k].error}});
-            } else {
-                results["configs"].push_back(kids[k].info);
+        // Process rounds: every round starts a fresh child per configuration. The models (and
+        // their raster bounds) are measured in every round, their repetitions shared out between
+        // the rounds, because a process's own state (where its buffers landed, which core its
+        // threads run on) moves its times by more than its repetitions scatter; the sweeps run in
+        // the first round only. Only the first thread count gets rounds and --model-reps.
+        std::map<std::size_t, std::vector<Acc>> accs;  // workload index -> per configuration
+        const int roundsHere = ti == 0 ? processes : 1;  // later thread counts: one process, --reps
+        for (int round = 0; round < roundsHere; ++round) {
+            std::vector<Child> kids(configs.size());
+            for (std::size_t k = 0; k < configs.size(); ++k) {
+                kids[k].config = configs[k];
+                if (!startChild(kids[k], t, a.timeout)) {
+                    std::fprintf(stderr, "lockstep bench: %s (LP_NUM_THREADS=%d) did not start: %s\n", configs[k].name.c_str(), t, kids[k].error.c_str());
+                    anyError = true;
+                    if (round == 0) results["configs"].push_back({{"config", configs[k].name}, {"label", configs[k].label}, {"threads", t}, {"error", kids[k].error}});
+                } else if (round == 0) {
+                    results["configs"].push_back(kids[k].info);
+                }
             }
+            for (std::size_t wi : todo) {
+                const bool model = infos[wi].group == "model" || infos[wi].group == "raster";
+                if (round > 0 && !model) continue;
+                const std::string& name = names[wi];
+                std::fprintf(stderr, "bench  LP_NUM_THREADS=%d  %-28s %5.0f s\n", t, name.c_str(), msSince(start) / 1000);
+                std::vector<Acc>& acc = accs[wi];
+                if (acc.empty()) acc.resize(kids.size());
+                std::vector<std::string> r;
+                for (std::size_t k = 0; k < kids.size(); ++k) {
+                    if (!acc[k].error.empty()) continue;
+                    if (kids[k].pid <= 0) { acc[k].error = kids[k].error; continue; }
+                    if (!ask(kids[k], "load " + name, a.timeout, r)) { acc[k].error = kids[k].error; continue; }
+                    if (r[0] != "loaded" || r.size() < 4) { acc[k].error = r.size() > 1 ? r[1] : "bad reply"; continue; }
+                    acc[k].counts = {{"triangles", std::atof(r[1].c_str())}, {"draws", std::atof(r[2].c_str())}, {"pixels", std::atof(r[3].c_str())}};
+                }
+                // This round's share of the repetitions (the first rounds take the remainder).
+                const int total = model && ti == 0 ? modelReps : reps, rounds = model ? roundsHere : 1;
+                const int n = total / rounds + (round < total % rounds ? 1 : 0);
+                for (int rep = -warmup; rep < n; ++rep) {
+                    for (std::size_t j = 0; j < kids.size(); ++j) {
+                        const std::size_t k = (j + std::size_t(rep + warmup)) % kids.size();  // rotate who goes first
+                        if (kids[k].pid <= 0 || !acc[k].error.empty()) {
+                            if (acc[k].error.empty()) acc[k].error = kids[k].error;
+                            continue;
+                        }
+                        if (!ask(kids[k], "rep", a.timeout, r)) { acc[k].error = kids[k].error; continue; }
+                        if (r[0] != "rep" || r.size() < 9) { acc[k].error = r.size() > 1 ? r[1] : "bad reply"; continue; }
+                        double v[8];
+                        for (int i = 0; i < 8; ++i) v[i] = std::atof(r[std::size_t(i) + 1].c_str());
+                        if (rep == -warmup && round == 0) acc[k].first = v[1];
+                        if (rep < 0) continue;
+                        Acc& x = acc[k];
+                        x.eval.push_back(v[0]), x.draw.push_back(v[1]), x.read.push_back(v[2]), x.both.push_back(v[1] + v[2]);
+                        if (v[3] >= 0) x.issue.push_back(v[3]), x.wait.push_back(v[4]);
+                        if (v[5] >= 0) x.copy.push_back(v[5]), x.convert.push_back(v[6]);
+                        x.faults.push_back(v[7]);
+                    }
+                }
+            }
+            for (auto& k : kids) stopChild(k, false);
         }
         for (std::size_t wi : todo) {
             const std::string& name = names[wi];
-            std::fprintf(stderr, "bench  LP_NUM_THREADS=%d  %-28s %5.0f s\n", t, name.c_str(), msSince(start) / 1000);
-            struct Acc { std::vector<double> eval, draw, read, both, issue, wait, copy, convert, faults; double first = -1; Json counts; std::string error; };
-            std::vector<Acc> acc(kids.size());
-            std::vector<std::string> r;
-            for (std::size_t k = 0; k < kids.size(); ++k) {
-                if (kids[k].pid <= 0) { acc[k].error = kids[k].error; continue; }
-                if (!ask(kids[k], "load " + name, a.timeout, r)) { acc[k].error = kids[k].error; continue; }
-                if (r[0] != "loaded" || r.size() < 4) { acc[k].error = r.size() > 1 ? r[1] : "bad reply"; continue; }
-                acc[k].counts = {{"triangles", std::atof(r[1].c_str())}, {"draws", std::atof(r[2].c_str())}, {"pixels", std::atof(r[3].c_str())}};
-            }
-            for (int rep = -warmup; rep < reps; ++rep) {
-                for (std::size_t j = 0; j < kids.size(); ++j) {
-                    const std::size_t k = (j + std::size_t(rep + warmup)) % kids.size();  // rotate who goes first
-                    if (kids[k].pid <= 0 || !acc[k].error.empty()) {
-                        if (acc[k].error.empty()) acc[k].error = kids[k].error;
-                        continue;
-                    }
-                    if (!ask(kids[k], "rep", a.timeout, r)) { acc[k].error = kids[k].error; continue; }
-                    if (r[0] != "rep" || r.size() < 9) { acc[k].error = r.size() > 1 ? r[1] : "bad reply"; continue; }
-                    double v[8];
-                    for (int i = 0; i < 8; ++i) v[i] = std::atof(r[std::size_t(i) + 1].c_str());
-                    if (rep == -warmup) acc[k].first = v[1];
-                    if (rep < 0) continue;
-                    Acc& x = acc[k];
-                    x.eval.push_back(v[0]), x.draw.push_back(v[1]), x.read.push_back(v[2]), x.both.push_back(v[1] + v[2]);
-                    if (v[3] >= 0) x.issue.push_back(v[3]), x.wait.push_back(v[4]);
-                    if (v[5] >= 0) x.copy.push_back(v[5]), x.convert.push_back(v[6]);
-                    x.faults.push_back(v[7]);
-                }
-            }
-            for (std::size_t k = 0; k < kids.size(); ++k) {
+            const std::vector<Acc>& acc = accs[wi];
+            for (std::size_t k = 0; k < configs.size(); ++k) {
                 const Acc& x = acc[k];
                 Json res = {{"config", configs[k].name}, {"threads", t}, {"workload", name}};
                 if (!x.error.empty() || x.draw.empty()) {
@@ -484,13 +513,15 @@ int runParent(const BenchArgs& a) {
                     res["first_draw_ms"] = x.first;
                     res["eval"] = bench::summarise(x.eval), res["draw"] = bench::summarise(x.draw), res["read"] = bench::summarise(x.read);
                     res["render_read"] = bench::summarise(x.both), res["minflt"] = bench::summarise(x.faults);
+                    // Every repetition of the models, in round order: repetition i of every
+                    // configuration ran in the same round, so they can be compared pairwise.
+                    if (infos[wi].group == "model") res["draw_samples"] = x.draw, res["render_read_samples"] = x.both;
                     if (!x.issue.empty()) res["issue"] = bench::summarise(x.issue), res["wait"] = bench::summarise(x.wait);
                     if (!x.copy.empty()) res["copy"] = bench::summarise(x.copy), res["convert"] = bench::summarise(x.convert);
                 }
                 results["results"].push_back(res);
             }
         }
-        for (auto& k : kids) stopChild(k, false);
     }
     results["machine"]["loadavg_end"] = readFirstLine("/proc/loadavg");
     results["seconds"] = msSince(start) / 1000;
@@ -540,6 +571,8 @@ void addBench(CLI::App& app, int& result) {
     cmd->add_option("--workloads", a->workloads, "exactly these workloads (names as in docs/bench.md), instead of the defaults");
     cmd->add_option("--configs", a->configs, "only these configurations (default: all 13; see docs/bench.md)");
     cmd->add_option("--reps", a->reps, "timed repetitions per workload and configuration (default 15, --quick 3)");
+    cmd->add_option("--model-reps", a->modelReps, "timed repetitions of model/* and raster/* workloads (default max(--reps, 61), --quick: --reps)");
+    cmd->add_option("--processes", a->processes, "process rounds: the models run in this many fresh processes per configuration, their repetitions shared out (default 3, --quick 1)");
     cmd->add_option("--warmup", a->warmup, "untimed repetitions first (default 3, --quick 1)");
     cmd->add_option("--threads", a->threads, "LP_NUM_THREADS values, e.g. 2,1,0 (the first runs everything, the others the models)");
     cmd->add_option("--timeout", a->timeout, "seconds a child may take for one answer before it is killed")->capture_default_str();

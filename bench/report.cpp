@@ -39,19 +39,21 @@ struct Index {
     std::vector<int> threads;
     int t0 = 2;
     std::vector<std::string> models;  // model/NAME workload names in run order
+    const Json* root = nullptr;       // the results
     const Json* get(const std::string& c, int t, const std::string& w) const {
         auto it = byKey.find(c + "|" + std::to_string(t) + "|" + w);
         return it == byKey.end() || it->second->contains("error") ? nullptr : it->second;
     }
-    double med(const std::string& c, int t, const std::string& w, const char* what = "draw") const {
+    double med(const std::string& c, int t, const std::string& w, const char* what = "draw", const char* stat = "median") const {
         const Json* r = get(c, t, w);
-        return r && r->contains(what) ? (*r)[what]["median"].get<double>() : -1;
+        return r && r->contains(what) ? (*r)[what][stat].get<double>() : -1;
     }
     bool has(const std::string& c) const { return std::find(configs.begin(), configs.end(), c) != configs.end(); }
 };
 
 Index indexOf(const Json& results) {
     Index ix;
+    ix.root = &results;
     for (const Json& r : results["results"]) {
         ix.byKey[r["config"].get<std::string>() + "|" + std::to_string(r["threads"].get<int>()) + "|" + r["workload"].get<std::string>()] = &r;
         if (!ix.has(r["config"])) ix.configs.push_back(r["config"]);
@@ -120,6 +122,26 @@ Json summarise(std::vector<double> v) {
     return {{"median", q(0.5)}, {"p10", q(0.1)}, {"p90", q(0.9)}, {"min", v.front()}, {"max", v.back()}, {"n", v.size()}};
 }
 
+PairedRatio pairedRatio(const std::vector<double>& a, const std::vector<double>& b) {
+    PairedRatio p;
+    if (a.size() != b.size() || a.empty()) return p;
+    std::vector<double> q;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i] > 0 && b[i] > 0) q.push_back(a[i] / b[i]);
+    if (q.empty()) return p;
+    std::sort(q.begin(), q.end());
+    const std::size_t n = q.size();
+    p.n = int(n);
+    p.median = n % 2 ? q[n / 2] : 0.5 * (q[n / 2 - 1] + q[n / 2]);
+    // Distribution-free 95 % interval of the median: the order statistics at n/2 -+ 1.96 sqrt(n)/2
+    // (normal approximation of the binomial; with few repetitions it spans every ratio).
+    const double h = 0.98 * std::sqrt(double(n));
+    const long lo = long(std::floor(double(n) / 2 - h)), hi = long(std::ceil(double(n) / 2 + h));
+    p.lo = q[std::size_t(std::clamp(lo, 0L, long(n) - 1))];
+    p.hi = q[std::size_t(std::clamp(hi, 0L, long(n) - 1))];
+    return p;
+}
+
 void analyse(Json& results) {
     const Index ix = indexOf(results);
     std::map<std::string, Json> workloads;
@@ -152,18 +174,22 @@ void analyse(Json& results) {
         std::sort(pts.begin(), pts.end());
         if (pts.size() < 2) continue;
         for (const std::string& c : ix.configs) {
-            std::vector<double> x, y;
+            std::vector<double> x, y, spread;
             for (const auto& [xv, name] : pts) {
                 const double m = ix.med(c, ix.t0, name);
-                if (m > 0) x.push_back(xv), y.push_back(m);
+                if (m > 0) x.push_back(xv), y.push_back(m), spread.push_back(ix.med(c, ix.t0, name, "draw", "p90") - ix.med(c, ix.t0, name, "draw", "p10"));
             }
             if (x.size() < 2) continue;
             const Fit f = fitLine(x, y);
             const std::size_t n = x.size();
             const double last = (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]);
+            // How much more the last step cost than the line predicts for it, against the p10-p90
+            // spread of its two end points' repetitions: an excess inside that spread is noise.
+            const double excess = (y[n - 1] - y[n - 2]) - f.slope * (x[n - 1] - x[n - 2]);
             fits.push_back({{"series", s}, {"config", c}, {"threads", ix.t0}, {"slope", f.slope}, {"intercept", f.intercept}, {"r2", f.r2},
                             {"points", f.points}, {"unit", unitOf(s)}, {"slope_per_unit", f.slope * unitScale(s)},
-                            {"last_step_over_slope", f.slope != 0 ? last / f.slope : NAN}});
+                            {"last_step_over_slope", f.slope != 0 ? last / f.slope : NAN}, {"last_step_excess_ms", excess},
+                            {"last_step_spread_ms", std::max(spread[n - 1], spread[n - 2])}});
         }
     }
     results["fits"] = fits;
@@ -191,11 +217,40 @@ void analyse(Json& results) {
             }
         }
     results["geomeans"] = geo;
+    // --- per model, VK against GL and zink repetition by repetition (same round) ---
+    Json paired = Json::array();
+    for (int t : ix.threads)
+        for (const char* other : {kGl, kZink})
+            for (const char* metric : {"draw", "render_read"})
+                for (const std::string& m : ix.models) {
+                    const Json *v = ix.get(kVk, t, m), *o = ix.get(other, t, m);
+                    const std::string key = std::string(metric) + "_samples";
+                    if (!v || !o || !v->contains(key) || !o->contains(key)) continue;
+                    const PairedRatio p = pairedRatio((*v)[key].get<std::vector<double>>(), (*o)[key].get<std::vector<double>>());
+                    if (p.n == 0) continue;
+                    paired.push_back({{"threads", t}, {"vk_over", other}, {"metric", metric}, {"workload", m}, {"n", p.n},
+                                      {"median", p.median}, {"lo95", p.lo}, {"hi95", p.hi}});
+                }
+    results["paired_ratios"] = paired;
     for (const Json& g : geo)
         if (g["threads"] == ix.t0 && (g["vk_over"] == kGl || g["vk_over"] == kZink))
             std::printf("geomean VK/%s %-12s %.3fx over %d models (VK faster on %d; worst %s %.2fx)\n",
                         g["vk_over"] == kGl ? "GL  " : "zink", g["metric"] == "draw" ? "render" : "render+read", g["geomean"].get<double>(),
                         g["models"].get<int>(), g["vk_faster_on"].get<int>(), g["worst"].get<std::string>().c_str(), g["worst_ratio"].get<double>());
+    for (const char* other : {kGl, kZink}) {
+        int faster = 0, slower = 0, n = 0, target = 0;
+        const double bound = std::string(other) == kGl ? 1.0 : 0.8;
+        for (const Json& p : paired)
+            if (p["threads"] == ix.t0 && p["vk_over"] == other && p["metric"] == "draw") {
+                n++;
+                faster += p["hi95"].get<double>() < 1.0;
+                slower += p["lo95"].get<double>() > 1.0;
+                target += p["hi95"].get<double>() <= bound;
+            }
+        if (n)
+            std::printf("paired  VK/%s render, per model (95 %% interval of the median ratio): VK faster on %d, slower on %d, not distinguishable on %d; at or below %.1fx on %d of %d\n",
+                        std::string(other) == kGl ? "GL  " : "zink", faster, slower, n - faster - slower, bound, target, n);
+    }
     for (const Json& f : fits)
         if (f["config"] == kGl || f["config"] == kVk || f["config"] == kZink)
             std::printf("fit  %-12s %-13s slope %9.4f %-20s R2 %.4f  last step %.2fx the slope\n", f["series"].get<std::string>().c_str(),
@@ -249,19 +304,34 @@ std::string configTable(const Json& r, const Index& ix) {
 
 std::string short_(const std::string& model) { return model.substr(model.find('/') + 1); }
 
+// The paired ratio of VK to `other` on model `m` at the first thread count, or null (results saved
+// before samples were kept have none).
+const Json* pairedOf(const Index& ix, const char* other, const char* metric, const std::string& m) {
+    if (!ix.root || !ix.root->contains("paired_ratios")) return nullptr;
+    for (const Json& p : (*ix.root)["paired_ratios"])
+        if (p["threads"] == ix.t0 && p["vk_over"] == other && p["metric"] == metric && p["workload"] == m) return &p;
+    return nullptr;
+}
+
 std::string modelTable(const Index& ix, const char* metric) {
     std::ostringstream o;
     const bool draw = std::string(metric) == "draw";
-    o << "| model | triangles | draws | GL ms | zink ms | VK ms | VK/GL | VK/zink |"
-      << (draw ? " GL/floor | VK/floor | VK−floor ms | GL/raster | VK/raster |" : "") << "\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+    o << "| model | triangles | draws | GL ms | zink ms | VK ms | VK/GL | VK/zink | VK/GL paired [95 %] | VK/zink paired [95 %] |"
+      << (draw ? " GL/floor | VK/floor | VK−floor ms | GL/raster | VK/raster |" : "") << "\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
       << (draw ? " ---: | ---: | ---: | ---: | ---: |" : "") << "\n";
+    auto pairedCell = [&](const char* other, const std::string& m) -> std::string {
+        const Json* p = pairedOf(ix, other, metric, m);
+        if (!p) return "–";
+        return ratio((*p)["median"]) + " [" + fmt("%.2f", (*p)["lo95"]) + "–" + fmt("%.2f", (*p)["hi95"]) + "]";
+    };
     std::vector<double> a, b;
     for (const auto& m : ix.models) {
         const double g = ix.med(kGl, ix.t0, m, metric), z = ix.med(kZink, ix.t0, m, metric), v = ix.med(kVk, ix.t0, m, metric);
         const Json* any = ix.get(kVk, ix.t0, m) ? ix.get(kVk, ix.t0, m) : ix.get(kGl, ix.t0, m);
         o << "| " << short_(m) << " | " << (any ? fmt("%.0f", (*any)["counts"]["triangles"]) : "") << " | "
           << (any ? fmt("%.0f", (*any)["counts"]["draws"]) : "") << " | " << ms(g) << " | " << ms(z) << " | " << ms(v) << " | "
-          << ratio(g > 0 && v > 0 ? v / g : NAN) << " | " << ratio(z > 0 && v > 0 ? v / z : NAN) << " |";
+          << ratio(g > 0 && v > 0 ? v / g : NAN) << " | " << ratio(z > 0 && v > 0 ? v / z : NAN) << " | " << pairedCell(kGl, m) << " | "
+          << pairedCell(kZink, m) << " |";
         if (g > 0 && v > 0) a.push_back(v / g);
         if (z > 0 && v > 0) b.push_back(v / z);
         if (draw) {
@@ -275,7 +345,7 @@ std::string modelTable(const Index& ix, const char* metric) {
         }
         o << "\n";
     }
-    o << "| **geomean** | | | | | | **" << ratio(geomean(a)) << "** | **" << ratio(geomean(b)) << "** |" << (draw ? " | | | | |" : "") << "\n";
+    o << "| **geomean** | | | | | | **" << ratio(geomean(a)) << "** | **" << ratio(geomean(b)) << "** | | |" << (draw ? " | | | | |" : "") << "\n";
     return o.str();
 }
 
@@ -553,7 +623,20 @@ std::string findings(const Json& r, const Index& ix) {
         vkGl += v <= g;
         vkZink += v <= 0.8 * z;
     }
-    if (n) o << "- Targets of issue 10, render only: VK ≤ 1.0x llvmpipe GL on **" << vkGl << " of " << n << "** models, VK ≤ 0.8x zink on **" << vkZink << " of " << n << "**.\n";
+    if (n) o << "- Targets of issue 10, render only, by the ratio of medians: VK ≤ 1.0x llvmpipe GL on **" << vkGl << " of " << n << "** models, VK ≤ 0.8x zink on **" << vkZink << " of " << n << "**.\n";
+    for (const char* other : {kGl, kZink}) {
+        const double bound = std::string(other) == kGl ? 1.0 : 0.8;
+        int k = 0, faster = 0, slower = 0, below = 0, reps = 0;
+        for (const auto& m : ix.models)
+            if (const Json* p = pairedOf(ix, other, "draw", m)) {
+                k++, reps = (*p)["n"];
+                faster += (*p)["hi95"].get<double>() < 1.0, slower += (*p)["lo95"].get<double>() > 1.0, below += (*p)["hi95"].get<double>() <= bound;
+            }
+        if (k)
+            o << "- Paired, repetition by repetition (" << reps << " rounds; the median of VK's time over " << (std::string(other) == kGl ? "GL's" : "zink's")
+              << " in the same round, with its 95 % interval): VK is faster than `" << other << "` on **" << faster << "** models, slower on **" << slower
+              << "**, not distinguishable on " << (k - faster - slower) << "; the whole interval is at or below " << ratio(bound) << " on **" << below << " of " << k << "**.\n";
+    }
     // 2. raster bound
     for (const char* c : {kGl, kVk, kZink}) {
         int within = 0, k = 0;
@@ -601,19 +684,30 @@ std::string findings(const Json& r, const Index& ix) {
         o << "- Fastest GL configuration on the models: `" << paths.front().second << "` (" << ratio(paths.front().first) << " of `" << kGl << "`); slowest `"
           << paths.back().second << "` (" << ratio(paths.back().first) << ").\n";
     // 5. super-linear steps
-    std::vector<std::string> steep, flat;
+    std::vector<std::string> steep, noisy, flat;
     for (const Json& f : r["fits"]) {
         if (f["r2"].get<double>() < 0.5) {  // no trend to speak of: the step ratio would mean nothing
             flat.push_back(f["series"].get<std::string>() + " on `" + f["config"].get<std::string>() + "`");
             continue;
         }
-        if (f["last_step_over_slope"].is_number() && f["last_step_over_slope"].get<double>() > 1.5 && f["r2"].get<double>() < 0.98)
-            steep.push_back(f["series"].get<std::string>() + " on `" + f["config"].get<std::string>() + "` (last step " + fmt("%.2f", f["last_step_over_slope"]) + "x the slope, R² " + fmt("%.3f", f["r2"]) + ")");
+        if (f["last_step_over_slope"].is_number() && f["last_step_over_slope"].get<double>() > 1.5 && f["r2"].get<double>() < 0.98) {
+            const std::string what = f["series"].get<std::string>() + " on `" + f["config"].get<std::string>() + "` (last step " +
+                                     fmt("%.2f", f["last_step_over_slope"]) + "x the slope, R² " + fmt("%.3f", f["r2"]);
+            // Results saved before the spread was recorded count as beyond it.
+            const double excess = f.value("last_step_excess_ms", 1.0), spread = f.value("last_step_spread_ms", 0.0);
+            if (excess > spread) steep.push_back(what + ", " + fmt("%.2f", excess) + " ms more than the line, p10–p90 spread " + fmt("%.2f", spread) + " ms)");
+            else noisy.push_back(what + ": " + fmt("%.2f", excess) + " ms more than the line, within the p10–p90 spread of " + fmt("%.2f", spread) + " ms)");
+        }
     }
     if (r["fits"].size()) {
-        o << "- Super-linear steps (last step > 1.5x the fitted slope and R² < 0.98): ";
+        o << "- Super-linear steps (last step > 1.5x the fitted slope, R² < 0.98, and the step's excess over the line larger than the p10–p90 spread of its end points): ";
         if (steep.empty()) o << "none.\n";
         else { for (std::size_t i = 0; i < steep.size(); ++i) o << (i ? "; " : "") << steep[i]; o << ".\n"; }
+        if (!noisy.empty()) {
+            o << "- Steps that look super-linear by the ratio but whose excess is within the repetitions' spread (noise, not a step): ";
+            for (std::size_t i = 0; i < noisy.size(); ++i) o << (i ? "; " : "") << noisy[i];
+            o << ".\n";
+        }
         if (!flat.empty()) {
             o << "- Nearly flat (R² < 0.5: the cost hardly depends on the swept quantity, noise dominates the fit): ";
             for (std::size_t i = 0; i < flat.size(); ++i) o << (i ? "; " : "") << flat[i];

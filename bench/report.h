@@ -22,6 +22,13 @@ Fit fitLine(const std::vector<double>& x, const std::vector<double>& y);
 
 // Median and the 10th / 90th percentiles (linear interpolation between order statistics).
 Json summarise(std::vector<double> v);
+// The ratio a[i] / b[i] of repetitions made in the same round, over all rounds: its median and a
+// distribution-free 95 % confidence interval of that median (order statistics).
+struct PairedRatio {
+    int n = 0;
+    double median = 0, lo = 0, hi = 0;
+};
+PairedRatio pairedRatio(const std::vector<double>& a, const std::vector<double>& b);
 
 // Adds results["derived"]: per result floor and raster ratios, triangles/s and pixels/s; per
 // series and configuration the linear fit; the geomeans over the models. Prints the headline lines.

@@ -9,6 +9,9 @@
 # OSMesa), with meson's debugoptimized build type (-O2 -g; assertions on, so NIR validates each
 # shader as it is compiled: that shows in a profile as validate_* at shader-compile time only).
 # About 30 minutes on 2 cores.
+# With MESA_DEFINE_DEBUG=1 it also defines DEBUG (-Dc_args=-DDEBUG), which meson's debugoptimized
+# does not: only then does llvmpipe read LP_DEBUG (e.g. LP_DEBUG=fs prints every fragment-shader
+# variant key; scripts/fs-variant-keys.sh). Such a build is for reading keys, not for timing.
 # Usage: scripts/build-mesa-symbols.sh [PREFIX]   (default out/mesa-symbols; sources in PREFIX.src)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,7 +34,9 @@ have=$(md5sum mesa_${version}.orig.tar.gz | cut -d' ' -f1)
 [ -d mesa-$version ] || tar xzf mesa_${version}.orig.tar.gz
 # meson needs the system Python (python3-mako), not a pyenv shim earlier in PATH.
 export PATH=/usr/bin:$PATH
-[ -f build/build.ninja ] || meson setup build mesa-$version --buildtype=debugoptimized --prefix="$prefix" \
+extra=()
+[ "${MESA_DEFINE_DEBUG:-0}" = 1 ] && extra=(-Dc_args=-DDEBUG -Dcpp_args=-DDEBUG)
+[ -f build/build.ninja ] || meson setup build mesa-$version --buildtype=debugoptimized --prefix="$prefix" "${extra[@]}" \
   -Dplatforms= -Dgallium-drivers=swrast -Dvulkan-drivers=swrast -Dglx=disabled -Degl=disabled -Dgbm=disabled \
   -Dgles1=disabled -Dgles2=disabled -Dosmesa=true -Dllvm=enabled -Dshared-llvm=enabled -Dshared-glapi=enabled \
   -Dvalgrind=disabled -Dlibunwind=disabled -Dlmsensors=disabled -Dzstd=enabled -Dbuild-tests=false \

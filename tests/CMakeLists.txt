@@ -169,3 +169,8 @@ if(LOCKSTEP_SANITIZE)
     set_tests_properties(viewer.window PROPERTIES TIMEOUT 360)
   endif()
 endif()
+# The bench report's statistics (paired ratios, fits, the super-linear rule) on made-up results: CPU only.
+add_executable(lockstep_bench_report_tests test_bench_report.cpp ${PROJECT_SOURCE_DIR}/bench/report.cpp)
+target_include_directories(lockstep_bench_report_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(lockstep_bench_report_tests PRIVATE lockstep_core nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(lockstep_bench_report_tests TEST_PREFIX "bench." DISCOVERY_TIMEOUT 60)

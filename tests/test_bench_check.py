@@ -21,10 +21,21 @@ for c in sorted(configs):
             errors.append(f"{c} / {w['name']}: {x['error']}"); continue
         for k in ("draw", "read", "render_read"):
             s = x[k]
-            if not (math.isfinite(s["median"]) and s["median"] > 0 and s["p10"] <= s["median"] <= s["p90"] and s["n"] == r["reps"]):
+            n = r.get("model_reps", r["reps"]) if w["group"] in ("model", "raster") else r["reps"]
+            if not (math.isfinite(s["median"]) and s["median"] > 0 and s["p10"] <= s["median"] <= s["p90"] and s["n"] == n):
                 errors.append(f"{c} / {w['name']}: bad {k} {s}")
         if w["group"] not in ("floor",) and "floor_ratio" not in x.get("derived", {}) and any(v["name"] == f"floor/{w['width']}x{w['height']}" for v in r["workloads"]):
             errors.append(f"{c} / {w['name']}: no floor ratio")
+# Every model has its repetitions kept and a paired VK/GL ratio inside its own interval.
+for w in r["workloads"]:
+    if w["group"] != "model":
+        continue
+    x = got.get(("vk", w["name"]))
+    if x and "error" not in x and len(x.get("draw_samples", [])) != r.get("model_reps", r["reps"]):
+        errors.append(f"vk / {w['name']}: {len(x.get('draw_samples', []))} draw samples, expected {r.get('model_reps')}")
+    p = [q for q in r.get("paired_ratios", []) if q["workload"] == w["name"] and q["vk_over"] == "osmesa-model" and q["metric"] == "draw" and q["threads"] == t0]
+    if len(p) != 1 or not (0 < p[0]["lo95"] <= p[0]["median"] <= p[0]["hi95"]):
+        errors.append(f"{w['name']}: no paired VK/GL ratio, or one outside its interval: {p}")
 if len(configs) < 13:
     errors.append(f"only {len(configs)} configurations: {sorted(configs)}")
 if not any(g["vk_over"] == "osmesa-model" for g in r.get("geomeans", [])):

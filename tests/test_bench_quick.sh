@@ -4,7 +4,8 @@
 set -euo pipefail
 bin=$1 out=$2
 rm -rf "$out"; mkdir -p "$out"
-"$bin" bench --quick --out "$out" >"$out/stdout.txt" 2>"$out/stderr.txt" || {
+# Two process rounds, so that the models' repetitions are shared out between fresh children.
+"$bin" bench --quick --processes 2 --model-reps 4 --out "$out" >"$out/stdout.txt" 2>"$out/stderr.txt" || {
   echo "lockstep bench --quick failed (exit $?):"; cat "$out/stderr.txt"; exit 1; }
 python3 "$(dirname "$0")/test_bench_check.py" "$out/results.json"
 test -s "$out/results.md" || { echo "no results.md"; exit 1; }
