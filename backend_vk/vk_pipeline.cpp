@@ -1,4 +1,5 @@
 // backend_vk/vk_pipeline.cpp — see vk_pipeline.h.
+#include <cstdlib>
 #include "backend_vk/vk_pipeline.h"
 
 #include <algorithm>
@@ -262,6 +263,8 @@ Status VkPipelines::createModules(shaders::ShaderKind kind) {
     for (unsigned v = 0; v < shaders::kFFVariantCount; ++v) {
         LOCKSTEP_TRY(module(shaders::ffVertSpirv(v, kind), vert_[v]));
         LOCKSTEP_TRY(module(shaders::ffFragSpirv(v), frag_[v]));
+        LOCKSTEP_TRY(module(shaders::ffFragCurrentSpirv(v), fragCurrent_[v]));
+        LOCKSTEP_TRY(module(shaders::ffVertCurrentSpirv(v, kind), vertCurrent_[v]));
     }
     for (unsigned v = 0; v < shaders::kFFClipVariantCount; ++v) LOCKSTEP_TRY(module(shaders::ffVertClipSpirv(v, kind), vertClip_[v]));
     if (ctx_->limits.clipPointsShader)
@@ -281,6 +284,8 @@ void VkPipelines::destroy() {
     pipelines_.clear();
     for (VkShaderModule m : vert_) if (m) vk.DestroyShaderModule(device, m, nullptr);
     for (VkShaderModule m : frag_) if (m) vk.DestroyShaderModule(device, m, nullptr);
+    for (VkShaderModule m : fragCurrent_) if (m) vk.DestroyShaderModule(device, m, nullptr);
+    for (VkShaderModule m : vertCurrent_) if (m) vk.DestroyShaderModule(device, m, nullptr);
     for (VkShaderModule m : vertClip_) if (m) vk.DestroyShaderModule(device, m, nullptr);
     for (VkShaderModule& m : geomClipPoints_) if (m) { vk.DestroyShaderModule(device, m, nullptr); m = VK_NULL_HANDLE; }
     for (VkShaderModule& m : geomClipLines_) if (m) { vk.DestroyShaderModule(device, m, nullptr); m = VK_NULL_HANDLE; }
@@ -326,11 +331,14 @@ Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {
     VkPipelineShaderStageCreateInfo stages[3]{};
     stages[0].sType = stages[1].sType = stages[2].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = key.clipViewport ? vertClip_[key.variant % shaders::kFFClipVariantCount] : vert_[key.variant];
+    // Lighting off without a colour array, and no geometry stage or widened viewport: the stages
+    // without a colour varying (FF_CURRENT_COLOR).
+    const bool current = key.spec[core::ff::kSpecCurrentColor] != 0 && !key.clipPoints && !key.clipLines && !key.clipViewport;
+    stages[0].module = key.clipViewport ? vertClip_[key.variant % shaders::kFFClipVariantCount] : current ? vertCurrent_[key.variant] : vert_[key.variant];
     stages[0].pName = "main";
     stages[0].pSpecializationInfo = &vSpec;
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = key.clipLines ? fragPersp_[fragVariant % shaders::kFFPerspVariantCount] : frag_[fragVariant];
+    stages[1].module = key.clipLines ? fragPersp_[fragVariant % shaders::kFFPerspVariantCount] : current ? fragCurrent_[fragVariant] : frag_[fragVariant];
     stages[1].pName = "main";
     stages[1].pSpecializationInfo = &fSpec;
     stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;

@@ -71,6 +71,7 @@ private:
     VkShaderModule geomClipPoints_[shaders::kFFVariantCount] = {};                            // ff_clip_points.geom (when supported)
     VkShaderModule geomClipLines_[shaders::kFFVariantCount] = {};                             // its FF_GS_LINES form (when supported)
     VkShaderModule fragPersp_[shaders::kFFPerspVariantCount] = {};                            // ff.frag FF_PERSP_REPLAY (when supported)
+    VkShaderModule fragCurrent_[shaders::kFFVariantCount] = {}, vertCurrent_[shaders::kFFVariantCount] = {};  // FF_CURRENT_COLOR
     std::map<PipelineKey, VkPipeline> pipelines_;
 };
 

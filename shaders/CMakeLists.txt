@@ -55,6 +55,10 @@ lockstep_shader(ff_clip_points.geom ff_clip_points_geom 16)
 # the same stages emitting lines, and the fragment stage that replays their perspective correction.
 lockstep_shader(ff_clip_points.geom ff_clip_lines_geom 16 -DFF_GS_LINES=1)
 lockstep_shader(ff.frag ff_frag_persp 8 -DFF_PERSP_REPLAY=1)
+# Lighting off and no colour array: the stages without a colour varying (ff.frag FF_CURRENT_COLOR).
+lockstep_shader(ff.frag ff_frag_current 16 -DFF_CURRENT_COLOR=1)
+lockstep_shader(ff.vert ff_vert_current 16 -DFF_CURRENT_COLOR=1)
+lockstep_shader(ff_textbook.vert ff_textbook_vert_current 16 -DFF_CURRENT_COLOR=1)
 # The "textbook" vertex stage (--shader textbook): the GL 2.1 equations written plainly.
 lockstep_shader(ff_textbook.vert ff_textbook_vert 16)
 lockstep_shader(ff_textbook.vert ff_textbook_vert_clip 16 -DFF_CLIP_VIEWPORT=1)

@@ -15,6 +15,18 @@
 // each smooth varying as value / w, noperspective, and 1 / w in vOow; llvmpipe's perspective
 // interpolation (lp_bld_interp.c) is then replayed: the linear interpolant times rcp(the linearly
 // interpolated 1 / w).
+// FF_CURRENT_COLOR (ff_frag_current): lighting off and no colour array (kCurrentColor). Mesa's
+// fragment program then reads the current colour, a uniform, and has no colour input; so has
+// this form, because llvmpipe sets up and interpolates every declared input even when it is dead
+// (measured: the raster-bound workloads' fragment code took a third longer with it). The colour
+// variant bits mean nothing here.
+#ifdef FF_CURRENT_COLOR
+#undef FF_FLAT
+#undef FF_TWO_SIDE
+#ifdef FF_PERSP_REPLAY
+#error "FF_CURRENT_COLOR is not made for the geometry-stage passes"
+#endif
+#endif
 #ifdef FF_PERSP_REPLAY
 #define FF_SMOOTH noperspective
 layout(location = 5) noperspective in float vOow;
@@ -26,7 +38,9 @@ layout(location = 5) noperspective in float vOow;
 #else
 #define FF_INTERP FF_SMOOTH
 #endif
+#ifndef FF_CURRENT_COLOR
 layout(location = 0) FF_INTERP in vec4 vFront;
+#endif
 #ifdef FF_TWO_SIDE
 layout(location = 1) FF_INTERP in vec4 vBack;
 #endif
@@ -92,10 +106,12 @@ void main() {
 #else
     precise vec4 front = vFront * rw;
 #endif
-#else
+#elif !defined(FF_CURRENT_COLOR)
     const vec4 front = vFront;
 #endif
-#ifdef FF_TWO_SIDE
+#if defined(FF_CURRENT_COLOR)
+    vec4 c = u.color;  // saturated on the CPU, as Mesa's state variable (core/ff/lighting.cpp)
+#elif defined(FF_TWO_SIDE)
 #ifdef FF_PERSP_REPLAY
     vec4 c = front;  // the geometry stage chose the colour (its lines are front-facing)
 #else

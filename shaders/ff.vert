@@ -60,7 +60,15 @@ layout(location = 3) in vec2 inTexcoord;
 #else
 #define FF_INTERP
 #endif
+#ifdef FF_CURRENT_COLOR
+// FF_CURRENT_COLOR (lighting off, no colour array): ff.frag's matching form reads the current
+// colour itself and has no colour input, so the colour is no output here either (a private
+// variable, its writes dead).
+#undef FF_TWO_SIDE
+vec4 vFront;
+#else
 layout(location = 0) FF_INTERP out vec4 vFront;
+#endif
 #ifdef FF_TWO_SIDE
 layout(location = 1) FF_INTERP out vec4 vBack;
 #endif

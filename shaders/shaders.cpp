@@ -27,6 +27,18 @@ SpirvBlob ffFragSpirv(unsigned variant) {
     return blobs[variant % kFFVariantCount];
 }
 
+SpirvBlob ffVertCurrentSpirv(unsigned variant, ShaderKind kind) {
+    static const SpirvBlob exact[kFFVariantCount] = {LOCKSTEP_16(ff_vert_current)};
+    static const SpirvBlob textbook[kFFVariantCount] = {LOCKSTEP_16(ff_textbook_vert_current)};
+    const SpirvBlob* table = kind == ShaderKind::Textbook ? textbook : exact;  // as in ffVertSpirv
+    return table[variant % kFFVariantCount];
+}
+
+SpirvBlob ffFragCurrentSpirv(unsigned variant) {
+    static const SpirvBlob blobs[kFFVariantCount] = {LOCKSTEP_16(ff_frag_current)};
+    return blobs[variant % kFFVariantCount];
+}
+
 SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind) {
     static const SpirvBlob exact[kFFClipVariantCount] = {LOCKSTEP_16(ff_vert_clip)};
     static const SpirvBlob textbook[kFFClipVariantCount] = {LOCKSTEP_16(ff_textbook_vert_clip)};

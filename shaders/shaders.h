@@ -29,6 +29,11 @@ enum class ShaderKind { Exact, Textbook };
 
 SpirvBlob ffVertSpirv(unsigned variant, ShaderKind kind = ShaderKind::Exact);
 SpirvBlob ffFragSpirv(unsigned variant);  // ff.frag: colour select, texture environment, 8-bit alpha test
+// ff.frag and the vertex stages with FF_CURRENT_COLOR: lighting off and no colour array (the
+// current colour, a uniform, and no colour varying); for the passes without a geometry stage or a
+// widened viewport. llvmpipe sets up and interpolates every declared fragment input, dead or not.
+SpirvBlob ffFragCurrentSpirv(unsigned variant);
+SpirvBlob ffVertCurrentSpirv(unsigned variant, ShaderKind kind = ShaderKind::Exact);
 // ff.vert with FF_CLIP_VIEWPORT for variants 0..7 (no edge flags): wide lines drawn under a
 // Vulkan viewport wider than GL's by a power of two, clipped at GL's viewport by gl_ClipDistance.
 constexpr unsigned kFFClipVariantCount = FF_CLIP_VARIANT_COUNT;

@@ -106,7 +106,11 @@ FFUniforms ffUniforms(const Frame& frame, const Draw& draw, const DrawMatrices& 
     u.mvp = dm.mvp;
     u.modelview = dm.modelview;
     for (int r = 0; r < 3; ++r) u.normalRows[r] = glm::vec4(dm.normal[0][r], dm.normal[1][r], dm.normal[2][r], 0.0f);
-    u.color = st.color;
+    // The current colour as Mesa hands it to its fragment program with lighting off
+    // (prog_statevars.c, STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED): SATURATE on the CPU, Mesa's
+    // CLAMP macro, so a NaN becomes 0. The shaders that read it clamp it again, which changes
+    // nothing; ff.frag's FF_CURRENT_COLOR form uses it as it is, as Mesa's program does.
+    for (int c = 0; c < 4; ++c) u.color[c] = st.color[c] > 0.0f ? (st.color[c] > 1.0f ? 1.0f : st.color[c]) : 0.0f;
     u.texMatrix = matrixOf(frame.textureMatrix);
     const Viewport vp = frame.effectiveViewport();
     const float hw = float(vp.width) * 0.5f, hh = float(vp.height) * 0.5f;  // Mesa's _mesa_get_viewport_xform
