@@ -686,7 +686,9 @@ std::string findings(const Json& r, const Index& ix) {
     // 5. super-linear steps
     std::vector<std::string> steep, noisy, flat;
     for (const Json& f : r["fits"]) {
-        if (f["r2"].get<double>() < 0.5) {  // no trend to speak of: the step ratio would mean nothing
+        // No rising trend to speak of (a poor fit, or a slope at or below 0, as for the lights, whose
+        // cost is per vertex and small): the step ratio would mean nothing.
+        if (f["r2"].get<double>() < 0.5 || f["slope"].get<double>() <= 0) {
             flat.push_back(f["series"].get<std::string>() + " on `" + f["config"].get<std::string>() + "`");
             continue;
         }
@@ -695,6 +697,7 @@ std::string findings(const Json& r, const Index& ix) {
                                      fmt("%.2f", f["last_step_over_slope"]) + "x the slope, R² " + fmt("%.3f", f["r2"]);
             // Results saved before the spread was recorded count as beyond it.
             const double excess = f.value("last_step_excess_ms", 1.0), spread = f.value("last_step_spread_ms", 0.0);
+            if (excess <= 0) continue;
             if (excess > spread) steep.push_back(what + ", " + fmt("%.2f", excess) + " ms more than the line, p10–p90 spread " + fmt("%.2f", spread) + " ms)");
             else noisy.push_back(what + ": " + fmt("%.2f", excess) + " ms more than the line, within the p10–p90 spread of " + fmt("%.2f", spread) + " ms)");
         }
@@ -709,7 +712,7 @@ std::string findings(const Json& r, const Index& ix) {
             o << ".\n";
         }
         if (!flat.empty()) {
-            o << "- Nearly flat (R² < 0.5: the cost hardly depends on the swept quantity, noise dominates the fit): ";
+            o << "- Nearly flat (R² < 0.5 or a fitted slope ≤ 0: the cost hardly depends on the swept quantity, noise dominates the fit): ";
             for (std::size_t i = 0; i < flat.size(); ++i) o << (i ? "; " : "") << flat[i];
             o << ".\n";
         }
