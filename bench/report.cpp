@@ -142,6 +142,29 @@ PairedRatio pairedRatio(const std::vector<double>& a, const std::vector<double>&
     return p;
 }
 
+namespace {
+
+// The models' paired VK/`other` ratios at thread count t: how many lie wholly below 1 (VK faster),
+// wholly above (slower), and wholly at or below the issue's target (1.0x GL, 0.8x zink).
+struct PairedCount {
+    int models = 0, faster = 0, slower = 0, atTarget = 0, reps = 0;
+    double target = 1.0;
+};
+PairedCount countPaired(const Json& paired, int t, const char* other) {
+    PairedCount c;
+    c.target = std::string(other) == kGl ? 1.0 : 0.8;
+    for (const Json& p : paired)
+        if (p["threads"] == t && p["vk_over"] == other && p["metric"] == "draw") {
+            c.models++, c.reps = p["n"];
+            c.faster += p["hi95"].get<double>() < 1.0;
+            c.slower += p["lo95"].get<double>() > 1.0;
+            c.atTarget += p["hi95"].get<double>() <= c.target;
+        }
+    return c;
+}
+
+}  // namespace
+
 void analyse(Json& results) {
     const Index ix = indexOf(results);
     std::map<std::string, Json> workloads;
@@ -238,18 +261,10 @@ void analyse(Json& results) {
                         g["vk_over"] == kGl ? "GL  " : "zink", g["metric"] == "draw" ? "render" : "render+read", g["geomean"].get<double>(),
                         g["models"].get<int>(), g["vk_faster_on"].get<int>(), g["worst"].get<std::string>().c_str(), g["worst_ratio"].get<double>());
     for (const char* other : {kGl, kZink}) {
-        int faster = 0, slower = 0, n = 0, target = 0;
-        const double bound = std::string(other) == kGl ? 1.0 : 0.8;
-        for (const Json& p : paired)
-            if (p["threads"] == ix.t0 && p["vk_over"] == other && p["metric"] == "draw") {
-                n++;
-                faster += p["hi95"].get<double>() < 1.0;
-                slower += p["lo95"].get<double>() > 1.0;
-                target += p["hi95"].get<double>() <= bound;
-            }
-        if (n)
+        const PairedCount c = countPaired(paired, ix.t0, other);
+        if (c.models)
             std::printf("paired  VK/%s render, per model (95 %% interval of the median ratio): VK faster on %d, slower on %d, not distinguishable on %d; at or below %.1fx on %d of %d\n",
-                        std::string(other) == kGl ? "GL  " : "zink", faster, slower, n - faster - slower, bound, target, n);
+                        std::string(other) == kGl ? "GL  " : "zink", c.faster, c.slower, c.models - c.faster - c.slower, c.target, c.atTarget, c.models);
     }
     for (const Json& f : fits)
         if (f["config"] == kGl || f["config"] == kVk || f["config"] == kZink)
@@ -625,17 +640,12 @@ std::string findings(const Json& r, const Index& ix) {
     }
     if (n) o << "- Targets of issue 10, render only, by the ratio of medians: VK ≤ 1.0x llvmpipe GL on **" << vkGl << " of " << n << "** models, VK ≤ 0.8x zink on **" << vkZink << " of " << n << "**.\n";
     for (const char* other : {kGl, kZink}) {
-        const double bound = std::string(other) == kGl ? 1.0 : 0.8;
-        int k = 0, faster = 0, slower = 0, below = 0, reps = 0;
-        for (const auto& m : ix.models)
-            if (const Json* p = pairedOf(ix, other, "draw", m)) {
-                k++, reps = (*p)["n"];
-                faster += (*p)["hi95"].get<double>() < 1.0, slower += (*p)["lo95"].get<double>() > 1.0, below += (*p)["hi95"].get<double>() <= bound;
-            }
-        if (k)
-            o << "- Paired, repetition by repetition (" << reps << " rounds; the median of VK's time over " << (std::string(other) == kGl ? "GL's" : "zink's")
-              << " in the same round, with its 95 % interval): VK is faster than `" << other << "` on **" << faster << "** models, slower on **" << slower
-              << "**, not distinguishable on " << (k - faster - slower) << "; the whole interval is at or below " << ratio(bound) << " on **" << below << " of " << k << "**.\n";
+        const PairedCount c = r.contains("paired_ratios") ? countPaired(r["paired_ratios"], ix.t0, other) : PairedCount{};
+        if (c.models)
+            o << "- Paired, repetition by repetition (" << c.reps << " rounds; the median of VK's time over " << (std::string(other) == kGl ? "GL's" : "zink's")
+              << " in the same round, with its 95 % interval): VK is faster than `" << other << "` on **" << c.faster << "** models, slower on **" << c.slower
+              << "**, not distinguishable on " << (c.models - c.faster - c.slower) << "; the whole interval is at or below " << ratio(c.target) << " on **"
+              << c.atTarget << " of " << c.models << "**.\n";
     }
     // 2. raster bound
     for (const char* c : {kGl, kVk, kZink}) {

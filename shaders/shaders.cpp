@@ -13,13 +13,22 @@ namespace lockstep::shaders {
 #define LOCKSTEP_16(p) LOCKSTEP_8(p), LOCKSTEP_BLOB(p##_8), LOCKSTEP_BLOB(p##_9), LOCKSTEP_BLOB(p##_10), LOCKSTEP_BLOB(p##_11), \
                        LOCKSTEP_BLOB(p##_12), LOCKSTEP_BLOB(p##_13), LOCKSTEP_BLOB(p##_14), LOCKSTEP_BLOB(p##_15)
 
+namespace {
+
+// Variant `variant` (mod `count`) of a vertex stage's exact or textbook table. Not
+// `(cond ? textbook : exact)[i]`: GCC 12 with -fsanitize=undefined miscompiles that into variant 0
+// for every i (docs/robustness.md, "Sanitizers").
+SpirvBlob byKind(const SpirvBlob* exact, const SpirvBlob* textbook, ShaderKind kind, unsigned variant, unsigned count) {
+    const SpirvBlob* table = kind == ShaderKind::Textbook ? textbook : exact;
+    return table[variant % count];
+}
+
+}  // namespace
+
 SpirvBlob ffVertSpirv(unsigned variant, ShaderKind kind) {
     static const SpirvBlob exact[kFFVariantCount] = {LOCKSTEP_16(ff_vert)};
     static const SpirvBlob textbook[kFFVariantCount] = {LOCKSTEP_16(ff_textbook_vert)};
-    // Not `(cond ? textbook : exact)[i]`: GCC 12 with -fsanitize=undefined miscompiles that into
-    // variant 0 for every i (docs/robustness.md, "Sanitizers").
-    const SpirvBlob* table = kind == ShaderKind::Textbook ? textbook : exact;
-    return table[variant % kFFVariantCount];
+    return byKind(exact, textbook, kind, variant, kFFVariantCount);
 }
 
 SpirvBlob ffFragSpirv(unsigned variant) {
@@ -30,8 +39,7 @@ SpirvBlob ffFragSpirv(unsigned variant) {
 SpirvBlob ffVertCurrentSpirv(unsigned variant, ShaderKind kind) {
     static const SpirvBlob exact[kFFVariantCount] = {LOCKSTEP_16(ff_vert_current)};
     static const SpirvBlob textbook[kFFVariantCount] = {LOCKSTEP_16(ff_textbook_vert_current)};
-    const SpirvBlob* table = kind == ShaderKind::Textbook ? textbook : exact;  // as in ffVertSpirv
-    return table[variant % kFFVariantCount];
+    return byKind(exact, textbook, kind, variant, kFFVariantCount);
 }
 
 SpirvBlob ffFragCurrentSpirv(unsigned variant) {
@@ -42,8 +50,7 @@ SpirvBlob ffFragCurrentSpirv(unsigned variant) {
 SpirvBlob ffVertClipSpirv(unsigned variant, ShaderKind kind) {
     static const SpirvBlob exact[kFFClipVariantCount] = {LOCKSTEP_16(ff_vert_clip)};
     static const SpirvBlob textbook[kFFClipVariantCount] = {LOCKSTEP_16(ff_textbook_vert_clip)};
-    const SpirvBlob* table = kind == ShaderKind::Textbook ? textbook : exact;  // as in ffVertSpirv
-    return table[variant % kFFClipVariantCount];
+    return byKind(exact, textbook, kind, variant, kFFClipVariantCount);
 }
 
 SpirvBlob ffClipPointsGeomSpirv(unsigned variant) {
