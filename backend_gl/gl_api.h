@@ -26,6 +26,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <string_view>
 
 #include "core/status.h"
 #include "core/trace.h"
@@ -157,15 +158,15 @@ public:
     void Scaled(GLdouble x, GLdouble y, GLdouble z) { rec("glScaled", x, y, z); fn.Scaled(x, y, z); }
     void PushMatrix() { rec("glPushMatrix"); fn.PushMatrix(); }
     void PopMatrix() { rec("glPopMatrix"); fn.PopMatrix(); }
-    void LightModelfv(GLenum p, const GLfloat* v) { st(rec("glLightModelfv", En{p}, Fv{v, 4}), "lm " + traceArg(En{p})); fn.LightModelfv(p, v); }
-    void LightModeli(GLenum p, GLint v) { st(rec("glLightModeli", En{p}, v), "lm " + traceArg(En{p})); fn.LightModeli(p, v); }
+    void LightModelfv(GLenum p, const GLfloat* v) { if (core::TraceCall* c = rec("glLightModelfv", En{p}, Fv{v, 4})) { st(c, "lm " + traceArg(En{p})); } fn.LightModelfv(p, v); }
+    void LightModeli(GLenum p, GLint v) { if (core::TraceCall* c = rec("glLightModeli", En{p}, v)) { st(c, "lm " + traceArg(En{p})); } fn.LightModeli(p, v); }
     // GL_POSITION and GL_SPOT_DIRECTION are transformed by the current modelview: never marked redundant.
     void Lightfv(GLenum l, GLenum p, const GLfloat* v) {
         core::TraceCall* c = rec("glLightfv", En{l}, En{p}, Fv{v, p == GL_SPOT_DIRECTION ? 3 : 4});
-        if (p != GL_POSITION && p != GL_SPOT_DIRECTION) st(c, "light " + traceArg(En{l}) + " " + traceArg(En{p}));
+        if (c && p != GL_POSITION && p != GL_SPOT_DIRECTION) st(c, "light " + traceArg(En{l}) + " " + traceArg(En{p}));
         fn.Lightfv(l, p, v);
     }
-    void Lightf(GLenum l, GLenum p, GLfloat v) { st(rec("glLightf", En{l}, En{p}, v), "light " + traceArg(En{l}) + " " + traceArg(En{p})); fn.Lightf(l, p, v); }
+    void Lightf(GLenum l, GLenum p, GLfloat v) { if (core::TraceCall* c = rec("glLightf", En{l}, En{p}, v)) { st(c, "light " + traceArg(En{l}) + " " + traceArg(En{p})); } fn.Lightf(l, p, v); }
     void DepthFunc(GLenum f) { st(rec("glDepthFunc", En{f})); fn.DepthFunc(f); }
     void DepthMask(GLboolean m) { st(rec("glDepthMask", Bool{m})); fn.DepthMask(m); }
     void CullFace(GLenum m) { st(rec("glCullFace", En{m})); fn.CullFace(m); }
@@ -175,18 +176,18 @@ public:
     void AlphaFunc(GLenum f, GLclampf r) { st(rec("glAlphaFunc", En{f}, r)); fn.AlphaFunc(f, r); }
     void PointSize(GLfloat s) { st(rec("glPointSize", s)); fn.PointSize(s); }
     void LineWidth(GLfloat w) { st(rec("glLineWidth", w)); fn.LineWidth(w); }
-    void PolygonMode(GLenum f, GLenum m) { faces(rec("glPolygonMode", En{f}, En{m}), f, "polygon mode", traceArg(En{m})); fn.PolygonMode(f, m); }
-    void Color4fv(const GLfloat* v) { st(rec("glColor4fv", Fv{v, 4}), "current colour", traceArg(Fv{v, 4})); fn.Color4fv(v); }
+    void PolygonMode(GLenum f, GLenum m) { if (core::TraceCall* c = rec("glPolygonMode", En{f}, En{m})) { faces(c, f, "polygon mode", traceArg(En{m})); } fn.PolygonMode(f, m); }
+    void Color4fv(const GLfloat* v) { if (core::TraceCall* c = rec("glColor4fv", Fv{v, 4})) { st(c, "current colour", traceArg(Fv{v, 4})); } fn.Color4fv(v); }
     void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { vtx(1, "glColor4f", r, g, b, a); fn.Color4f(r, g, b, a); }
     void Normal3f(GLfloat x, GLfloat y, GLfloat z) { vtx(0, "glNormal3f", x, y, z); fn.Normal3f(x, y, z); }
     void TexCoord2f(GLfloat s, GLfloat t) { vtx(2, "glTexCoord2f", s, t); fn.TexCoord2f(s, t); }
     void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { vtx(3, "glVertex4f", x, y, z, w); fn.Vertex4f(x, y, z, w); }
     void ArrayElement(GLint i) { vtx(4, "glArrayElement", i); fn.ArrayElement(i); }
     void Materialfv(GLenum f, GLenum p, const GLfloat* v) {
-        faces(rec("glMaterialfv", En{f}, En{p}, Fv{v, 4}), f, "material " + traceArg(En{p}), traceArg(Fv{v, 4}));
+        if (core::TraceCall* c = rec("glMaterialfv", En{f}, En{p}, Fv{v, 4})) { faces(c, f, "material " + traceArg(En{p}), traceArg(Fv{v, 4})); }
         fn.Materialfv(f, p, v);
     }
-    void Materialf(GLenum f, GLenum p, GLfloat v) { faces(rec("glMaterialf", En{f}, En{p}, v), f, "material " + traceArg(En{p}), traceArg(v)); fn.Materialf(f, p, v); }
+    void Materialf(GLenum f, GLenum p, GLfloat v) { if (core::TraceCall* c = rec("glMaterialf", En{f}, En{p}, v)) { faces(c, f, "material " + traceArg(En{p}), traceArg(v)); } fn.Materialf(f, p, v); }
     void Begin(GLenum m) { rec("glBegin", Mode{m}); beginSummary(); fn.Begin(m); }
     void End() { endSummary(); rec("glEnd"); fn.End(); }
     void EnableClientState(GLenum a) { clientArray(rec("glEnableClientState", En{a}), a, true); fn.EnableClientState(a); }
@@ -199,25 +200,25 @@ public:
     void DrawElements(GLenum m, GLsizei n, GLenum t, const void* p) { rec("glDrawElements", Mode{m}, n, En{t}, ptrArg(elementBuffer_, p)); arraysDrawn(); fn.DrawElements(m, n, t, p); }
     void Finish() { rec("glFinish"); fn.Finish(); }
     void ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p) { rec("glReadPixels", x, y, w, h, En{f}, En{t}, Txt{"pixels"}); fn.ReadPixels(x, y, w, h, f, t, p); }
-    void PixelStorei(GLenum p, GLint v) { st(rec("glPixelStorei", En{p}, v), "pixel store " + traceArg(En{p})); fn.PixelStorei(p, v); }
+    void PixelStorei(GLenum p, GLint v) { if (core::TraceCall* c = rec("glPixelStorei", En{p}, v)) { st(c, "pixel store " + traceArg(En{p})); } fn.PixelStorei(p, v); }
     void GenBuffers(GLsizei n, GLuint* b) { fn.GenBuffers(n, b); created(rec("glGenBuffers", n, Uv{b, n}), b, n); }
     void BindBuffer(GLenum t, GLuint b);
     void BufferData(GLenum t, GLsizeiptr n, const void* d, GLenum u) { rec("glBufferData", En{t}, long(n), Txt{"data"}, En{u}); fn.BufferData(t, n, d, u); }
     void DeleteBuffers(GLsizei n, const GLuint* b) { rec("glDeleteBuffers", n, Uv{b, n}); forget("buffer binding "); fn.DeleteBuffers(n, b); }
     void GenTextures(GLsizei n, GLuint* t) { fn.GenTextures(n, t); created(rec("glGenTextures", n, Uv{t, n}), t, n); }
-    void BindTexture(GLenum target, GLuint t) { st(rec("glBindTexture", En{target}, t), "texture binding " + traceArg(En{target})); fn.BindTexture(target, t); }
+    void BindTexture(GLenum target, GLuint t) { if (core::TraceCall* c = rec("glBindTexture", En{target}, t)) { st(c, "texture binding " + traceArg(En{target})); } fn.BindTexture(target, t); }
     void TexImage2D(GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h, GLint border, GLenum f, GLenum t, const void* p) {
         rec("glTexImage2D", En{target}, level, En{GLenum(internal)}, w, h, border, En{f}, En{t}, Txt{"pixels"});
         fn.TexImage2D(target, level, internal, w, h, border, f, t, p);
     }
     void TexParameteri(GLenum target, GLenum p, GLint v) { rec("glTexParameteri", En{target}, En{p}, En{GLenum(v)}); fn.TexParameteri(target, p, v); }
-    void TexEnvi(GLenum target, GLenum p, GLint v) { st(rec("glTexEnvi", En{target}, En{p}, En{GLenum(v)}), "tex env " + traceArg(En{p})); fn.TexEnvi(target, p, v); }
+    void TexEnvi(GLenum target, GLenum p, GLint v) { if (core::TraceCall* c = rec("glTexEnvi", En{target}, En{p}, En{GLenum(v)})) { st(c, "tex env " + traceArg(En{p})); } fn.TexEnvi(target, p, v); }
     void DeleteTextures(GLsizei n, const GLuint* t) { rec("glDeleteTextures", n, Uv{t, n}); forget("texture binding "); fn.DeleteTextures(n, t); }
     void PolygonOffset(GLfloat factor, GLfloat units) { st(rec("glPolygonOffset", factor, units)); fn.PolygonOffset(factor, units); }
     void GenFramebuffers(GLsizei n, GLuint* f) { fn.GenFramebuffers(n, f); created(rec(fbo("glGenFramebuffers"), n, Uv{f, n}), f, n); }
-    void BindFramebuffer(GLenum t, GLuint f) { st(rec(fbo("glBindFramebuffer"), En{t}, f), "framebuffer binding"); fn.BindFramebuffer(t, f); }
+    void BindFramebuffer(GLenum t, GLuint f) { if (core::TraceCall* c = rec(fbo("glBindFramebuffer"), En{t}, f)) { st(c, "framebuffer binding"); } fn.BindFramebuffer(t, f); }
     void GenRenderbuffers(GLsizei n, GLuint* r) { fn.GenRenderbuffers(n, r); created(rec(fbo("glGenRenderbuffers"), n, Uv{r, n}), r, n); }
-    void BindRenderbuffer(GLenum t, GLuint r) { st(rec(fbo("glBindRenderbuffer"), En{t}, r), "renderbuffer binding"); fn.BindRenderbuffer(t, r); }
+    void BindRenderbuffer(GLenum t, GLuint r) { if (core::TraceCall* c = rec(fbo("glBindRenderbuffer"), En{t}, r)) { st(c, "renderbuffer binding"); } fn.BindRenderbuffer(t, r); }
     void RenderbufferStorage(GLenum t, GLenum f, GLsizei w, GLsizei h) { rec(fbo("glRenderbufferStorage"), En{t}, En{f}, w, h); fn.RenderbufferStorage(t, f, w, h); }
     void FramebufferRenderbuffer(GLenum t, GLenum a, GLenum rt, GLuint r) { rec(fbo("glFramebufferRenderbuffer"), En{t}, En{a}, En{rt}, r); fn.FramebufferRenderbuffer(t, a, rt, r); }
     GLenum CheckFramebufferStatus(GLenum t) {
@@ -252,14 +253,14 @@ public:
 
 private:
     template <class... A>
-    core::TraceCall* rec(const std::string& name, const A&... a) {
+    core::TraceCall* rec(std::string_view name, const A&... a) {  // no string is built without a trace
         if (!trace_) return nullptr;
-        std::string line = name + "(";
+        std::string line = std::string(name) + "(";
         if constexpr (sizeof...(A) > 0) {
             bool first = true;
             ((line += (first ? "" : ", ") + traceArg(a), first = false), ...);
         }
-        return &trace_->add(line + ")", {}, name);
+        return &trace_->add(line + ")", {}, std::string(name));
     }
     template <class... A>
     void vtx(int slot, const char* name, const A&... a) {
@@ -274,7 +275,7 @@ private:
     // Redundancy: `key` names one piece of GL state, `value` what the call sets it to (default:
     // the call's text). Marks `c` redundant when the state already holds that value.
     void st(core::TraceCall* c, const std::string& key = {}, const std::string& value = {});
-    void cap(core::TraceCall* c, GLenum capability, bool on) { st(c, "capability " + traceArg(En{capability}), on ? "on" : "off"); }
+    void cap(core::TraceCall* c, GLenum capability, bool on) { if (c) st(c, "capability " + traceArg(En{capability}), on ? "on" : "off"); }
     void faces(core::TraceCall* c, GLenum face, const std::string& key, const std::string& value);
     void clientArray(core::TraceCall* c, GLenum array, bool on);
     void arraysDrawn();                         // the enabled arrays leave their current attributes undefined
