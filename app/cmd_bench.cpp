@@ -12,6 +12,7 @@
 //   -> (start)     ready \t create_ms \t api \t renderer \t driver      | error \t message
 //   -> load NAME   loaded \t triangles \t draws \t pixels               | error \t message
 //   -> rep         rep \t eval \t draw \t read \t issue \t wait \t copy \t convert \t minflt
+//   -> warm        the same, for a warm-up repetition (not profiled: see below)
 //   -> quit        (exits)
 // Times are wall-clock ms from std::chrono::steady_clock: eval = core::evaluate (0 for raster/*),
 // draw = Backend::draw() (render + wait), read = Backend::readback(); issue/wait/copy/convert come
@@ -19,9 +20,14 @@
 // draw + readback (getrusage).
 // A child that dies or stays silent for --timeout seconds is killed; its remaining results carry
 // the error and the run goes on (exit 3 at the end).
+// Profiling: with LOCKSTEP_PERF_CONTROL=CTL,ACK (the fifos of `perf record --control fifo:CTL,ACK
+// -D -1`), a child enables perf's events just before each timed draw() and disables them just after
+// it, so that the profile holds the render only: no start-up, no warm-up, no evaluate, no readback
+// (scripts/perf-profile.sh). Without the variable nothing of this runs.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -151,6 +157,53 @@ std::string oneLine(std::string s) {
 
 // ---------------------------------------------------------------- child
 
+// perf record's control fifos (see the top of this file). draw() is bracketed by enable/disable, each
+// acknowledged by perf before the child goes on, so no sample of draw() falls outside the window.
+class PerfControl {
+public:
+    ~PerfControl() {
+        if (ctl_ >= 0) ::close(ctl_);
+        if (ack_ >= 0) ::close(ack_);
+    }
+    // Opens the fifos named in LOCKSTEP_PERF_CONTROL; true without doing anything when it is unset.
+    core::Status open() {
+        const char* v = std::getenv("LOCKSTEP_PERF_CONTROL");
+        if (!v || !*v) return core::Status{};
+        const std::string s = v;
+        const size_t comma = s.find(',');
+        if (comma == std::string::npos) return core::Status::error("LOCKSTEP_PERF_CONTROL must be CTL_FIFO,ACK_FIFO, not '" + s + "'");
+        const std::string ctl = s.substr(0, comma), ack = s.substr(comma + 1);
+        ctl_ = ::open(ctl.c_str(), O_WRONLY | O_CLOEXEC);
+        if (ctl_ < 0) return core::Status::error("LOCKSTEP_PERF_CONTROL: cannot open " + ctl + ": " + std::strerror(errno));
+        ack_ = ::open(ack.c_str(), O_RDONLY | O_CLOEXEC);
+        if (ack_ < 0) return core::Status::error("LOCKSTEP_PERF_CONTROL: cannot open " + ack + ": " + std::strerror(errno));
+        return core::Status{};
+    }
+    bool active() const { return ctl_ >= 0; }
+    // Sends "enable" or "disable" and waits for perf's "ack" (perf 6.1 answers "ack\n\0": a NUL is
+    // skipped).
+    core::Status command(const char* what) {
+        if (!active()) return core::Status{};
+        const std::string line = std::string(what) + "\n";
+        if (::write(ctl_, line.data(), line.size()) != ssize_t(line.size()))
+            return core::Status::error(std::string("LOCKSTEP_PERF_CONTROL: cannot write '") + what + "': " + std::strerror(errno));
+        std::string got;
+        char c = 0;
+        while (got.size() < 16) {
+            const ssize_t n = ::read(ack_, &c, 1);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) return core::Status::error(std::string("LOCKSTEP_PERF_CONTROL: no acknowledgement of '") + what + "'");
+            if (c == '\n') break;
+            if (c != '\0') got += c;  // perf writes "ack\n" with its terminating NUL
+        }
+        if (got != "ack") return core::Status::error(std::string("LOCKSTEP_PERF_CONTROL: perf answered '") + got + "' to '" + what + "'");
+        return core::Status{};
+    }
+
+private:
+    int ctl_ = -1, ack_ = -1;
+};
+
 long minorFaults() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -163,6 +216,9 @@ int runChild(const std::string& configName) {
     auto say = [&](const std::string& s) { std::fprintf(reply, "%s\n", s.c_str()); std::fflush(reply); };
     Config c;
     if (core::Status s = parseConfig(configName, c); !s) { say("error\t" + oneLine(s.message())); return kBadInput; }
+    // The child's threads are named after its configuration (top, perf: scripts/perf-profile.sh tells
+    // the children of one run apart by it); the driver's own threads rename themselves.
+    ::prctl(PR_SET_NAME, configName.substr(0, 15).c_str(), 0, 0, 0);
     const auto t0 = Clock::now();
     std::unique_ptr<core::Backend> backend;
     core::Status st;
@@ -177,6 +233,8 @@ int runChild(const std::string& configName) {
     }
     if (!st) { say("error\t" + oneLine(st.message())); return kFailure; }
     const double createMs = msSince(t0);
+    PerfControl perf;
+    if (core::Status s = perf.open(); !s) { say("error\t" + oneLine(s.message())); return kBadInput; }
     const core::DeviceInfo dev = backend->device();
     say("ready\t" + std::to_string(createMs) + "\t" + oneLine(dev.api) + "\t" + oneLine(dev.renderer) + "\t" + oneLine(dev.driver));
     bench::Workload w;
@@ -191,7 +249,7 @@ int runChild(const std::string& configName) {
             const bench::FrameCounts n = bench::countFrame(w.evaluate());
             loaded = true;
             say("loaded\t" + std::to_string(n.triangles) + "\t" + std::to_string(n.draws) + "\t" + std::to_string(n.pixels));
-        } else if (line == "rep") {
+        } else if (line == "rep" || line == "warm") {  // "warm": a warm-up repetition, kept out of a profile
             if (!loaded) { say("error\tno workload loaded"); continue; }
             auto t = Clock::now();
             core::Frame f = w.scene ? w.evaluate() : core::Frame{};
@@ -200,9 +258,12 @@ int runChild(const std::string& configName) {
             if (c.setSubmission && w.scene)
                 for (core::Draw& d : f.draws) d.submission = c.submission;
             const long faults0 = minorFaults();
+            const bool profiled = line == "rep";
+            if (core::Status s = profiled ? perf.command("enable") : core::Status{}; !s) { say("error\t" + oneLine(s.message())); continue; }
             t = Clock::now();
             core::Status s = backend->draw(frame);
             const double drawMs = msSince(t);
+            if (core::Status p = profiled ? perf.command("disable") : core::Status{}; !p) { say("error\t" + oneLine(p.message())); continue; }
             core::FrameTiming split;
             const bool hasSplit = backend->lastTiming(split);
             t = Clock::now();
@@ -482,7 +543,7 @@ int runParent(const BenchArgs& a) {
                             if (acc[k].error.empty()) acc[k].error = kids[k].error;
                             continue;
                         }
-                        if (!ask(kids[k], "rep", a.timeout, r)) { acc[k].error = kids[k].error; continue; }
+                        if (!ask(kids[k], rep < 0 ? "warm" : "rep", a.timeout, r)) { acc[k].error = kids[k].error; continue; }
                         if (r[0] != "rep" || r.size() < 9) { acc[k].error = r.size() > 1 ? r[1] : "bad reply"; continue; }
                         double v[8];
                         for (int i = 0; i < 8; ++i) v[i] = std::atof(r[std::size_t(i) + 1].c_str());

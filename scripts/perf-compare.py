@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Sorts the samples of `perf record -g` runs into where the time goes in Mesa, side by side.
 
-    scripts/perf-compare.py LABEL=perf.data [LABEL=perf.data ...]
+    scripts/perf-compare.py LABEL=perf.data[@CONFIG] [LABEL=perf.data[@CONFIG] ...]
+    scripts/perf-compare.py --top perf.data[@CONFIG]      (one run's top shared objects and functions)
 
 Needs Mesa with symbols (scripts/build-mesa-symbols.sh): each sample is filed by the function it
 was taken in; a sample in LLVM-generated code ([JIT], no symbols) is filed by the first named
@@ -10,8 +11,11 @@ blend and colour write), the draw module's llvm_pipeline_* calls the vertex shad
 clip test and viewport). Prints a Markdown table: samples per group and run (all runs of one table
 are meant to have the same repetitions of the same frames at the same sampling rate, so samples
 compare like time), then the largest differences by function between the first two runs.
+perf.data@CONFIG takes the samples of one configuration from a run of several (scripts/perf-profile.sh
+records the configurations interleaved in one run, so that the machine's drifts reach all alike).
 """
 import collections
+import os
 import subprocess
 import sys
 
@@ -33,22 +37,43 @@ GROUPS = [  # (group, test on (symbol, dso)); the first that matches
 ]
 
 
-def frames(path):
-    """Yields each sample's stack as [(symbol, dso)], innermost first."""
-    out = subprocess.run(["perf", "script", "-i", path, "-F", "ip,sym,dso"], capture_output=True, text=True, check=True).stdout
-    cur = []
+def samples_by_process(path):
+    """Yields (pid, tid, thread name, stack) per sample; the stack as [(symbol, dso)], innermost first."""
+    out = subprocess.run(["perf", "script", "-i", path, "-F", "comm,pid,tid,ip,sym,dso"], capture_output=True, text=True,
+                         check=True).stdout
+    head, cur = None, []
     for line in out.splitlines() + [""]:
+        if line and not line[0].isspace():  # "comm pid/tid"
+            if head and cur:
+                yield head + (cur,)
+            name, ids = line.rsplit(None, 1)
+            pid, tid = ids.split("/")
+            head, cur = (int(pid), int(tid), name.strip()), []
+            continue
         line = line.strip()
         if not line:
-            if cur:
-                yield cur
-            cur = []
             continue
         parts = line.split(None, 1)
         rest = parts[1] if len(parts) > 1 else ""
         dso = rest[rest.rfind("(") + 1:-1] if rest.endswith(")") else ""
         sym = (rest[:rest.rfind("(")] if rest.endswith(")") else rest).strip().split("+0x")[0]
         cur.append((sym, dso))
+    if head and cur:
+        yield head + (cur,)
+
+
+def frames(path):
+    """Yields each sample's stack. PATH@CONFIG keeps only the samples of the `lockstep bench` child
+    of that configuration (its main thread carries the configuration's name: cmd_bench.cpp)."""
+    path, _, config = path.partition("@")
+    samples = list(samples_by_process(path))
+    if config:
+        pids = {pid for pid, tid, name, _ in samples if pid == tid and name == config}
+        if not pids:
+            sys.exit(f"perf-compare.py: no process named '{config}' in {path}")
+        samples = [s for s in samples if s[0] in pids]
+    for _, _, _, stack in samples:
+        yield stack
 
 
 def classify(stack):
@@ -70,7 +95,31 @@ def group(sym, dso):
     return "other"
 
 
+def top(path, n=15, limit=0.3):
+    """Prints the run's samples by shared object (>= 1 %) and by named function (top n, >= limit %), as
+    `perf report --no-children` would for that run alone."""
+    dsos, syms, total = collections.Counter(), collections.Counter(), 0
+    for stack in frames(path):
+        sym, dso = stack[0]
+        dsos[os.path.basename(dso) if dso else "[unknown]"] += 1
+        if sym not in ("[unknown]", "") and not ("JIT" in dso or dso.startswith("/tmp/perf-")):
+            syms[(os.path.basename(dso), sym)] += 1
+        total += 1
+    print("By shared object:\n\n```")
+    for d, c in dsos.most_common():
+        if 100.0 * c / total >= 1.0:
+            print(f"{100.0 * c / total:9.2f}%  {'[JIT]' if d.startswith('perf-') else d}")
+    print("```\n\nBy function, the named ones:\n\n```")
+    for (d, f), c in syms.most_common(n):
+        if 100.0 * c / total >= limit:
+            print(f"{100.0 * c / total:9.2f}%  {d:<22} {f}"[:150])
+    print("```")
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--top":
+        top(sys.argv[2])
+        return
     runs = [a.split("=", 1) for a in sys.argv[1:]]
     if not runs or any(len(r) != 2 for r in runs):
         sys.exit(__doc__)

@@ -159,12 +159,15 @@ set_tests_properties(trace.apitrace PROPERTIES SKIP_RETURN_CODE 77)
 # `lockstep bench --quick`: every configuration produces numbers (results.json checked).
 add_test(NAME bench.quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_quick.sh $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/bench-quick)
 set_tests_properties(bench.quick PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 120 RUN_SERIAL TRUE)
+# The children's side of perf's control fifos (render-only profiles, scripts/perf-profile.sh), with a stand-in for perf.
+add_test(NAME bench.perf_control COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_perf_control.py $<TARGET_FILE:lockstep> ${CMAKE_BINARY_DIR}/test-output/bench-perf-control)
+set_tests_properties(bench.perf_control PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 120)
 # The soak, short: frames on both backends, the viewer's loop, conform rounds in one process; RSS flat (scripts/soak.sh is the long one).
 add_test(NAME soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_soak.sh $<TARGET_FILE:lockstep> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/soak)
 set_tests_properties(soak PROPERTIES ENVIRONMENT "LOCKSTEP_GL_DRIVER=osmesa;${_env}" TIMEOUT 240)
 # The sanitizer build (tests/sanitize/run.sh) runs 2-3 times slower: the tests with their own timeout get three times it.
 if(LOCKSTEP_SANITIZE)
-  set_tests_properties(bench.quick PROPERTIES TIMEOUT 360)
+  set_tests_properties(bench.quick bench.perf_control PROPERTIES TIMEOUT 360)
   if(LOCKSTEP_VIEWER)
     set_tests_properties(viewer.window PROPERTIES TIMEOUT 360)
   endif()
