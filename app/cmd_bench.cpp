@@ -165,7 +165,7 @@ public:
         if (ctl_ >= 0) ::close(ctl_);
         if (ack_ >= 0) ::close(ack_);
     }
-    // Opens the fifos named in LOCKSTEP_PERF_CONTROL; true without doing anything when it is unset.
+    // Opens the fifos named in LOCKSTEP_PERF_CONTROL; ok without doing anything when it is unset.
     core::Status open() {
         const char* v = std::getenv("LOCKSTEP_PERF_CONTROL");
         if (!v || !*v) return core::Status{};
@@ -173,10 +173,15 @@ public:
         const size_t comma = s.find(',');
         if (comma == std::string::npos) return core::Status::error("LOCKSTEP_PERF_CONTROL must be CTL_FIFO,ACK_FIFO, not '" + s + "'");
         const std::string ctl = s.substr(0, comma), ack = s.substr(comma + 1);
-        ctl_ = ::open(ctl.c_str(), O_WRONLY | O_CLOEXEC);
-        if (ctl_ < 0) return core::Status::error("LOCKSTEP_PERF_CONTROL: cannot open " + ctl + ": " + std::strerror(errno));
-        ack_ = ::open(ack.c_str(), O_RDONLY | O_CLOEXEC);
+        // Non-blocking opens, so that a fifo nobody reads is an error (ENXIO) rather than a hang;
+        // then blocking again, to wait for each acknowledgement.
+        ctl_ = ::open(ctl.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+        if (ctl_ < 0) return core::Status::error("LOCKSTEP_PERF_CONTROL: cannot open " + ctl + " (is perf record --control reading it?): " + std::strerror(errno));
+        ack_ = ::open(ack.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
         if (ack_ < 0) return core::Status::error("LOCKSTEP_PERF_CONTROL: cannot open " + ack + ": " + std::strerror(errno));
+        for (int fd : {ctl_, ack_})
+            if (::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK) != 0)
+                return core::Status::error(std::string("LOCKSTEP_PERF_CONTROL: fcntl: ") + std::strerror(errno));
         return core::Status{};
     }
     bool active() const { return ctl_ >= 0; }

@@ -31,7 +31,7 @@ GROUPS = [  # (group, test on (symbol, dso)); the first that matches
     ("GL API, st/mesa, vbo", lambda s, d: s.startswith(("_mesa_", "st_", "vbo_", "_glapi", "gl", "_save_", "_hw_", "_tnl", "util_") ) and "OSMesa" in d),
     ("shader compile (NIR, LLVM, validation)", lambda s, d: s.startswith(("nir_", "validate_", "set_", "gallivm", "lp_build", "LLVM", "llvm::")) or "LLVM" in d),
     ("llvmpipe other", lambda s, d: s.startswith(("llvmpipe_", "lp_"))),
-    ("Lockstep (incl. readback conversion)", lambda s, d: "lockstep" in d),
+    ("Lockstep", lambda s, d: "lockstep" in d),
     ("libc (memcpy, malloc, ...)", lambda s, d: "libc" in d),
     ("kernel (page faults, wake-ups)", lambda s, d: "kernel" in d),
 ]

@@ -88,6 +88,14 @@ def main():
             sys.exit(f"perf-frames.py: '{arg}' is not MODEL=perf.data")
         model, path = arg.split("=", 1)
         results[model] = profile(path, a.draws, a.freq)
+        # The run's own results (perf-profile.sh: NAME.data beside NAME/results.json): the mean wall
+        # time of the same draws, under perf.
+        res = os.path.join(os.path.splitext(path)[0], "results.json")
+        if os.path.exists(res):
+            for x in json.load(open(res))["results"]:
+                samples = x.get("draw_samples", [])
+                if x["config"] in results[model] and samples:
+                    results[model][x["config"]]["wall"] = sum(samples) / len(samples)
     cfgs = [a.gl, "vk", a.zink]
     print("| model | CPU ms per frame: GL / VK / zink | raster | clears | own | VK/GL | "
           f"VK/`{a.fastest}` | VK/zink | VK/GL at best | VK/zink at best |")
@@ -117,6 +125,46 @@ def main():
         print()
         print(f"VK/zink at best is above 0.80x on {sum(x > 0.8 for x in ratios['zink_best'])} of {len(ratios['zink_best'])} models; "
               f"VK/GL at best is above 1.00x on {sum(x > 1.0 for x in ratios['gl_best'])}.")
+    # What "own" is made of, per configuration: the mean over the models, ms per frame.
+    full = [r for r in results.values() if all(c in r for c in cfgs + [a.fastest])]
+    if full:
+        shown = [a.gl, a.fastest, "vk", a.zink]
+        groups = sorted({g for r in full for c in shown for g in r[c]["groups"] if part(g, "") == "own"},
+                        key=lambda g: -sum(r["vk"]["groups"].get(g, 0) + r[a.zink]["groups"].get(g, 0) for r in full))
+        print()
+        print(f"What **own** is made of: CPU ms per frame, the mean over the {len(full)} models.")
+        print()
+        print("| own | " + " | ".join(f"`{c}`" for c in shown) + " |")
+        print("| --- | " + " | ".join("---:" for _ in shown) + " |")
+        for g in groups:
+            print(f"| {g} | " + " | ".join(f"{sum(r[c]['groups'].get(g, 0) for r in full) / len(full):.3f}" for c in shown) + " |")
+        print("| **all own** | " + " | ".join(f"**{sum(r[c]['own'] for r in full) / len(full):.3f}**" for c in shown) + " |")
+        if all("wall" in r[c] for r in full for c in shown):
+            print()
+            print(f"Wall time and CPU time of the same draws (mean over the repetitions, under perf), and the threads busy on average"
+                  f" (CPU / wall; 2 cores), the mean over the {len(full)} models:")
+            print()
+            print("| | " + " | ".join(f"`{c}`" for c in shown) + " |")
+            print("| --- | " + " | ".join("---:" for _ in shown) + " |")
+            print("| wall ms per frame | " + " | ".join(f"{sum(r[c]['wall'] for r in full) / len(full):.2f}" for c in shown) + " |")
+            print("| CPU ms per frame | " + " | ".join(f"{sum(r[c]['total'] for r in full) / len(full):.2f}" for c in shown) + " |")
+            print("| threads busy | " + " | ".join(f"{sum(r[c]['total'] / r[c]['wall'] for r in full) / len(full):.2f}" for c in shown) + " |")
+            w = [math.log(r["vk"]["wall"] / r[c]["wall"]) for r in full for c in [a.gl]]
+            wd = [math.log(r["vk"]["wall"] / r[a.fastest]["wall"]) for r in full]
+            wz = [math.log(r["vk"]["wall"] / r[a.zink]["wall"]) for r in full]
+            print(f"| VK / this, wall (geomean) | {math.exp(sum(w) / len(w)):.2f}x | {math.exp(sum(wd) / len(wd)):.2f}x | – | "
+                  f"{math.exp(sum(wz) / len(wz)):.2f}x |")
+        print()
+        print(f"And the raster part group by group (the same code in every configuration), mean over the models:")
+        print()
+        print("| raster | " + " | ".join(f"`{c}`" for c in shown) + " | VK / `" + a.gl + "` (geomean) |")
+        print("| --- | " + " | ".join("---:" for _ in shown) + " | ---: |")
+        for g in sorted(RASTER | CLEARS, key=lambda g: -sum(r["vk"]["groups"].get(g, 0) for r in full)):
+            mean = [sum(r[c]["groups"].get(g, 0) for r in full) / len(full) for c in shown]
+            logs = [math.log(r["vk"]["groups"][g] / r[a.gl]["groups"][g]) for r in full
+                    if r["vk"]["groups"].get(g, 0) > 0 and r[a.gl]["groups"].get(g, 0) > 0]
+            gm = f"{math.exp(sum(logs) / len(logs)):.2f}x" if logs else "–"
+            print(f"| {g} | " + " | ".join(f"{m:.3f}" for m in mean) + f" | {gm} |")
     if a.json:
         tmp = a.json + ".tmp"
         with open(tmp, "w") as f:

@@ -9,7 +9,7 @@ answers each with perf 6.1's "ack\\n\\0", and notes which process was rendering 
     repetitions each not among them;
   - each child names itself after its configuration (scripts/perf-frames.py tells them apart by it);
   - the run's results are whole (no error);
-  - a malformed LOCKSTEP_PERF_CONTROL is a clear error of the child, not a hang.
+  - a malformed LOCKSTEP_PERF_CONTROL, or fifos no perf reads, is a clear error of the child, not a hang.
 Usage: test_bench_perf_control.py LOCKSTEP OUT_DIR
 """
 import json
@@ -98,7 +98,21 @@ said = bad.stdout + bad.stderr
 if bad.returncode == 0 or "LOCKSTEP_PERF_CONTROL must be CTL_FIFO,ACK_FIFO" not in said:
     errors.append(f"malformed LOCKSTEP_PERF_CONTROL: exit {bad.returncode}, said: {said[-1500:]}")
 
+# Fifos nobody reads (no perf): an error at once, not a hang.
+lonely_ctl, lonely_ack = os.path.join(out, "lonely-ctl"), os.path.join(out, "lonely-ack")
+for f in (lonely_ctl, lonely_ack):
+    if os.path.exists(f):
+        os.unlink(f)
+    os.mkfifo(f)
+lonely = subprocess.run([lockstep, "bench", "--workloads", "model/hammer", "--configs", "vk", "--threads", "2", "--model-reps", "1",
+                         "--warmup", "0", "--processes", "1", "--no-plots", "--timeout", "60", "--out", os.path.join(out, "lonely")],
+                        env=dict(os.environ, LOCKSTEP_PERF_CONTROL=f"{lonely_ctl},{lonely_ack}"), capture_output=True, text=True,
+                        timeout=120)
+said = lonely.stdout + lonely.stderr
+if lonely.returncode == 0 or "is perf record --control reading it?" not in said:
+    errors.append(f"fifos nobody reads: exit {lonely.returncode}, said: {said[-1500:]}")
+
 if errors:
     print("\n".join(errors))
     sys.exit(1)
-print(f"perf control: {len(commands) // 2} profiled draws, children {sorted(names)}; malformed variable reported")
+print(f"perf control: {len(commands) // 2} profiled draws, children {sorted(names)}; malformed variable and unread fifos reported")
