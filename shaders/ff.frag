@@ -16,10 +16,14 @@
 // interpolation (lp_bld_interp.c) is then replayed: the linear interpolant times rcp(the linearly
 // interpolated 1 / w).
 // FF_CURRENT_COLOR (ff_frag_current): lighting off and no colour array (kCurrentColor). Mesa's
-// fragment program then reads the current colour, a uniform, and has no colour input; so has
-// this form, because llvmpipe sets up and interpolates every declared input even when it is dead
-// (measured: the raster-bound workloads' fragment code took a third longer with it). The colour
-// variant bits mean nothing here.
+// fragment program then reads the current colour, a uniform; this form takes it as one flat input
+// from the vertex stage (the same float, so the same bits). Both were measured on the raster-bound
+// workloads, where every fragment is such a draw (scripts/perf-profile.sh, bench/performance-notes.md):
+// a smooth colour input (llvmpipe sets up and interpolates every declared input, dead or not) made
+// the fragment code a third slower than GL's, and reading u.color here made it 1.3x GL's, which
+// reads the same value from its own constant buffer (why lavapipe's read costs more was not found;
+// gallivm builds a fragment shader's uniform-buffer load as a per-lane gather); a flat input costs
+// one coefficient per triangle and a broadcast per quad. The colour variant bits mean nothing here.
 #ifdef FF_CURRENT_COLOR
 #undef FF_FLAT
 #undef FF_TWO_SIDE
@@ -40,6 +44,8 @@ layout(location = 5) noperspective in float vOow;
 #endif
 #ifndef FF_CURRENT_COLOR
 layout(location = 0) FF_INTERP in vec4 vFront;
+#else
+layout(location = 0) flat in vec4 vCurrent;
 #endif
 #ifdef FF_TWO_SIDE
 layout(location = 1) FF_INTERP in vec4 vBack;
@@ -110,7 +116,7 @@ void main() {
     const vec4 front = vFront;
 #endif
 #if defined(FF_CURRENT_COLOR)
-    vec4 c = u.color;  // saturated on the CPU, as Mesa's state variable (core/ff/lighting.cpp)
+    vec4 c = vCurrent;  // u.color, saturated on the CPU as Mesa's state variable (core/ff/lighting.cpp)
 #elif defined(FF_TWO_SIDE)
 #ifdef FF_PERSP_REPLAY
     vec4 c = front;  // the geometry stage chose the colour (its lines are front-facing)

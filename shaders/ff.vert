@@ -61,11 +61,12 @@ layout(location = 3) in vec2 inTexcoord;
 #define FF_INTERP
 #endif
 #ifdef FF_CURRENT_COLOR
-// FF_CURRENT_COLOR (lighting off, no colour array): ff.frag's matching form reads the current
-// colour itself and has no colour input, so the colour is no output here either (a private
-// variable, its writes dead).
+// FF_CURRENT_COLOR (lighting off, no colour array): the colour is the current colour, u.color
+// (saturated on the CPU as Mesa's state variable), passed on unchanged as one flat output; the
+// lighting's vFront is a private variable, its writes dead. ff.frag's matching form says why.
 #undef FF_TWO_SIDE
 vec4 vFront;
+layout(location = 0) flat out vec4 vCurrent;
 #else
 layout(location = 0) FF_INTERP out vec4 vFront;
 #endif
@@ -343,6 +344,9 @@ bool outsideClipVolume(vec4 c) {
 }
 
 void main() {
+#ifdef FF_CURRENT_COLOR
+    vCurrent = u.color;
+#endif
     precise vec4 pos = transformPoint(u.mvp, inPosition);  // precise inside
     if (kPointSize > 0 && kPolygonPoints) {
         gl_Position = nudgedPoint(pos);
