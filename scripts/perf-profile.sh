@@ -16,7 +16,7 @@
 # stripped Mesa, and Mesa's functions are named) also GL and VK function group by function group
 # on MODEL and the models in COMPARE_MODELS (scripts/perf-compare.py), and every model's frame split
 # into the shared rasteriser work, the clears and what only each stack runs (scripts/perf-frames.py;
-# ALL_MODELS=0 leaves that out).
+# ALL_MODELS=0 leaves that out; the same for the raster bounds of RASTER_MODELS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}; out=${2:-bench/perf-profile.md}; model=${3:-dump-truck}; reps=${4:-600}
@@ -37,15 +37,15 @@ if [ -n "${MESA_SYMBOLS:-}" ]; then
 fi
 mkfifo "$tmp/ctl" "$tmp/ack"
 
-# record NAME MODEL REPS: $tmp/NAME.data and $tmp/NAME/results.json, the configurations interleaved.
+# record NAME WORKLOAD REPS: $tmp/NAME.data and $tmp/NAME/results.json, the configurations interleaved.
 record() {
   LOCKSTEP_PERF_CONTROL=$tmp/ctl,$tmp/ack LP_NUM_THREADS=$threads perf record -q -g -F $freq -D -1 \
     --control "fifo:$tmp/ctl,$tmp/ack" -o "$tmp/$1.data" -- "$bin" bench --threads "$threads" --configs "$configs" \
-    --workloads "model/$2" --model-reps "$3" --processes 1 --warmup $warmup --no-plots --out "$tmp/$1" >"$tmp/$1.log" 2>&1 \
-    || { echo "perf-profile.sh: recording model/$2 failed:" >&2; cat "$tmp/$1.log" >&2; exit 1; }
+    --workloads "$2" --model-reps "$3" --processes 1 --warmup $warmup --no-plots --out "$tmp/$1" >"$tmp/$1.log" 2>&1 \
+    || { echo "perf-profile.sh: recording $2 failed:" >&2; cat "$tmp/$1.log" >&2; exit 1; }
 }
 
-record "$model" "$model" "$reps"
+record "$model" "model/$model" "$reps"
 {
   echo "Produced by \`scripts/perf-profile.sh $build $out $model $reps\` on $(date -u '+%Y-%m-%d %H:%M UTC'), lockstep $(git rev-parse --short HEAD 2>/dev/null || echo '?'):"
   echo "\`perf record -g -F $freq\` around one \`lockstep bench\` run of \`$configs\` on model/$model, $reps repetitions after $warmup warm-up,"
@@ -79,7 +79,7 @@ if [ -n "${MESA_SYMBOLS:-}" ]; then
     echo
   } >>"$tmp/out.md"
   for m in $model ${COMPARE_MODELS:-}; do
-    [ -f "$tmp/$m.data" ] || record "$m" "$m" "$reps"
+    [ -f "$tmp/$m.data" ] || record "$m" "model/$m" "$reps"
     {
       echo "#### model/$m"
       echo
@@ -93,7 +93,7 @@ if [ -n "${MESA_SYMBOLS:-}" ]; then
     [ -n "$models" ] || { echo "perf-profile.sh: '$bin list' named no model" >&2; exit 1; }
     runs=()
     for m in $models; do
-      record "all-$m" "$m" "$all_reps"
+      record "all-$m" "model/$m" "$all_reps"
       runs+=("$m=$tmp/all-$m.data")
     done
     {
@@ -112,6 +112,21 @@ if [ -n "${MESA_SYMBOLS:-}" ]; then
       echo
     } >>"$tmp/out.md"
     [ -n "${FRAMES_JSON:-}" ] && cp "$tmp/frames.json" "$FRAMES_JSON"
+    runs=()
+    for m in ${RASTER_MODELS:-hut tractor dump-truck}; do
+      record "raster-$m" "raster/model/$m" "$all_reps"
+      runs+=("raster/$m=$tmp/raster-$m.data")
+    done
+    {
+      echo "#### The raster bounds: one draw, lighting off, the colour from a uniform"
+      echo
+      echo "The same split for the raster bounds of some models (\`raster/model/NAME\`: the model's triangles in eye space, one draw,"
+      echo "no lighting; the fragment shader stores one colour read from a uniform on every configuration). No per-draw state changes"
+      echo "here, and the shader is as small as it gets."
+      echo
+      python3 scripts/perf-frames.py --draws $all_reps --freq $freq "${runs[@]}"
+      echo
+    } >>"$tmp/out.md"
   fi
 fi
 mkdir -p "$(dirname "$out")"
