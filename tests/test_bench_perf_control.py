@@ -29,15 +29,20 @@ errors = []
 commands = []
 
 
+parent = [None]  # the pid of the `lockstep bench` this script runs (other benches may run beside it)
+
+
 def children_names():
     names = set()
     for pid in os.listdir("/proc"):
         if not pid.isdigit():
             continue
         try:
+            with open(f"/proc/{pid}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
             with open(f"/proc/{pid}/cmdline", "rb") as f:
                 argv = f.read().split(b"\0")
-            if b"--child" in argv:
+            if ppid == parent[0] and b"--child" in argv:
                 with open(f"/proc/{pid}/comm") as f:
                     names.add((argv[argv.index(b"--child") + 1].decode(), f.read().strip()))
         except OSError:
@@ -70,9 +75,12 @@ stop = threading.Event()
 t = threading.Thread(target=fake_perf, args=(stop,), daemon=True)
 t.start()
 env = dict(os.environ, LOCKSTEP_PERF_CONTROL=f"{ctl},{ack}")
-run = subprocess.run([lockstep, "bench", "--workloads", "model/hammer", "--configs", "osmesa-model,vk", "--threads", "2",
-                      "--model-reps", "3", "--warmup", "2", "--processes", "1", "--no-plots", "--out", out],
-                     env=env, capture_output=True, text=True, timeout=300)
+proc = subprocess.Popen([lockstep, "bench", "--workloads", "model/hammer", "--configs", "osmesa-model,vk", "--threads", "2",
+                         "--model-reps", "3", "--warmup", "2", "--processes", "1", "--no-plots", "--out", out],
+                        env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+parent[0] = proc.pid
+stdout, stderr = proc.communicate(timeout=300)
+run = subprocess.CompletedProcess(proc.args, proc.returncode, stdout, stderr)
 with open(ctl, "w") as f:
     f.write("quit-test\n")
 t.join(10)
