@@ -34,6 +34,7 @@ GROUPS = [  # (group, test on (symbol, dso)); the first that matches
     ("Lockstep", lambda s, d: "lockstep" in d),
     ("libc (memcpy, malloc, ...)", lambda s, d: "libc" in d),
     ("kernel (page faults, wake-ups)", lambda s, d: "kernel" in d),
+    ("zink", lambda s, d: "zink" in d),  # zink_dri.so: zink and its st/mesa
 ]
 
 

@@ -37,7 +37,7 @@ RASTER = {"fragment shader (JIT)", "vertex shader (JIT)", "other JIT", "rasteris
 CLEARS = {"rasteriser: depth/colour clears"}
 
 
-def part(group_name, dso):
+def part(group_name):
     if group_name in RASTER:
         return "raster"
     if group_name in CLEARS:
@@ -52,10 +52,7 @@ def profile(path, draws, freq):
         if pid == tid:
             names[pid] = name
         sym, dso = pc.classify(stack)
-        g = pc.group(sym, dso)
-        if g == "other" and "zink" in dso:
-            g = "zink"
-        counts[pid][g] += 1
+        counts[pid][pc.group(sym, dso)] += 1
     per = 1000.0 / (freq * draws)  # ms of CPU per sample per frame
     out = {}
     for pid, c in counts.items():
@@ -64,7 +61,7 @@ def profile(path, draws, freq):
             continue
         r = {"raster": 0.0, "clears": 0.0, "own": 0.0, "groups": {}}
         for g, n in c.items():
-            r[part(g, "")] += n * per
+            r[part(g)] += n * per
             r["groups"][g] = n * per
         r["total"] = r["raster"] + r["clears"] + r["own"]
         r["samples"] = sum(c.values())
@@ -129,7 +126,7 @@ def main():
     full = [r for r in results.values() if all(c in r for c in cfgs + [a.fastest])]
     if full:
         shown = [a.gl, a.fastest, "vk", a.zink]
-        groups = sorted({g for r in full for c in shown for g in r[c]["groups"] if part(g, "") == "own"},
+        groups = sorted({g for r in full for c in shown for g in r[c]["groups"] if part(g) == "own"},
                         key=lambda g: -sum(r["vk"]["groups"].get(g, 0) + r[a.zink]["groups"].get(g, 0) for r in full))
         print()
         print(f"What **own** is made of: CPU ms per frame, the mean over the {len(full)} models.")
@@ -149,7 +146,7 @@ def main():
             print("| wall ms per frame | " + " | ".join(f"{sum(r[c]['wall'] for r in full) / len(full):.2f}" for c in shown) + " |")
             print("| CPU ms per frame | " + " | ".join(f"{sum(r[c]['total'] for r in full) / len(full):.2f}" for c in shown) + " |")
             print("| threads busy | " + " | ".join(f"{sum(r[c]['total'] / r[c]['wall'] for r in full) / len(full):.2f}" for c in shown) + " |")
-            w = [math.log(r["vk"]["wall"] / r[c]["wall"]) for r in full for c in [a.gl]]
+            w = [math.log(r["vk"]["wall"] / r[a.gl]["wall"]) for r in full]
             wd = [math.log(r["vk"]["wall"] / r[a.fastest]["wall"]) for r in full]
             wz = [math.log(r["vk"]["wall"] / r[a.zink]["wall"]) for r in full]
             print(f"| VK / this, wall (geomean) | {math.exp(sum(w) / len(w)):.2f}x | {math.exp(sum(wd) / len(wd)):.2f}x | – | "
