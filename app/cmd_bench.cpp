@@ -78,6 +78,7 @@ struct Config {
     std::string name;   // "osmesa-bo", "vk", "zink-model", ...
     std::string label;  // "llvmpipe GL (OSMesa), buffer objects"
     bool vk = false;
+    int vkSubmissions = 0;  // VkOptions::submissions
     backend_gl::GlDriver driver = backend_gl::GlDriver::OSMesa;
     bool setSubmission = false;  // false: each draw keeps the model's own path
     core::Submission submission = core::Submission::BufferObject;
@@ -105,6 +106,12 @@ core::Status parseConfig(const std::string& name, Config& c) {
     if (name == "vk") {
         c.vk = true;
         c.label = "Lockstep Vulkan on lavapipe";
+        return {};
+    }
+    if (name.rfind("vk-", 0) == 0) {
+        c.vk = true;
+        c.vkSubmissions = std::atoi(name.c_str() + 3);
+        c.label = "Lockstep Vulkan on lavapipe, " + name.substr(3) + " submissions";
         return {};
     }
     const auto dash = name.find('-');
@@ -229,7 +236,9 @@ int runChild(const std::string& configName) {
     core::Status st;
     if (c.vk) {
         std::unique_ptr<backend_vk::VkBackend> b;
-        st = backend_vk::createVkBackend({}, b);
+        backend_vk::VkOptions o;
+        o.submissions = c.vkSubmissions;
+        st = backend_vk::createVkBackend(o, b);
         backend = std::move(b);
     } else {
         std::unique_ptr<backend_gl::GlBackend> b;

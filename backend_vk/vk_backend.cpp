@@ -98,13 +98,60 @@ struct Recorded {
     bool wideViewport;              // recorded under `viewport` instead of the frame's
     VkViewport viewport;
     bool geometryStage = false;     // a clip-points or clip-lines pass (it also draws the draw's zero-area triangles)
+    bool splittable = false;        // filled triangles, each on its own: may be cut between two submissions (see cut())
 };
+
+// A frame is cut into this many submissions when it has at least kSplitIndices indices (see
+// record()); smaller frames go in one.
+constexpr std::size_t kSubmissions = 2;
+constexpr std::uint64_t kSplitIndices = 3000;
+
+std::uint64_t indexCount(const Recorded& r) {
+    if (r.list->second.indices.empty()) return 0;
+    return r.count != UINT32_MAX ? r.count : r.edges ? r.edges->count : r.list->second.indices.size();
+}
+
+// Cuts `recs` into `n` runs of about equal index counts and returns where each run ends. A
+// splittable pass that straddles a cut is split there, at a triangle boundary: the two halves draw
+// the same triangles in the same order. Runs are never empty, so there may be fewer than `n`.
+std::vector<std::size_t> cut(std::vector<Recorded>& recs, std::size_t n) {
+    std::uint64_t total = 0;
+    for (const Recorded& r : recs) total += indexCount(r);
+    std::vector<std::size_t> ends;
+    std::uint64_t done = 0;
+    for (std::size_t i = 0, k = 1; i < recs.size() && k < n; ++i) {
+        const std::uint64_t m = indexCount(recs[i]), target = total * k / n;
+        if (recs[i].splittable && done + m > target) {
+            const uint32_t before = uint32_t((target - done) / 3 * 3);  // indices of recs[i] before the cut
+            if (before > 0 && before < m) {
+                Recorded tail = recs[i];
+                recs[i].count = before;
+                tail.first = recs[i].first + before;
+                tail.count = uint32_t(m) - before;
+                recs.insert(recs.begin() + std::ptrdiff_t(i) + 1, tail);
+                ends.push_back(i + 1);
+                ++k;
+                done += before;
+                continue;
+            }
+        }
+        done += m;
+        if (done >= target && (ends.empty() || ends.back() < i + 1)) {
+            ends.push_back(i + 1);
+            ++k;
+        }
+    }
+    if (ends.empty() || ends.back() < recs.size()) ends.push_back(recs.size());
+    return ends;
+}
 
 struct VkBackend::Impl {
     Vk vk;
     VkContext ctx;
     VkResources res;
     VkPipelines pipes;
+    int submissions = 0;   // VkOptions::submissions
+    std::size_t lastSubmissions = 0;  // of the last frame
     int positionForm = 0;  // ff.vert specialisation constant FF_SPEC_POSITION_FORM (experiments only)
 
     // target, recreated on size change
@@ -146,7 +193,7 @@ struct VkBackend::Impl {
     Status textureSet(const core::Draw* d, VkDescriptorSet& out);
     Status drawFrame(const core::Frame& frame);
     Status prepare(const core::Frame& frame, std::vector<Recorded>& recs);       // plans, caches, pipelines
-    Status record(const core::Frame& frame, const std::vector<Recorded>& recs);  // the command buffer
+    Status record(const core::Frame& frame, std::vector<Recorded>& recs);  // the command buffers, submitted
     Status readback(core::Image& out);
 };
 
@@ -156,6 +203,7 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     LOCKSTEP_TRY(ctx.create(vk, opt.validation, opt.deviceHint));
     LOCKSTEP_TRY(res.create(vk, ctx));
     LOCKSTEP_TRY(pipes.create(vk, ctx, opt.textbookShader ? shaders::ShaderKind::Textbook : shaders::ShaderKind::Exact));
+    submissions = opt.submissions;
     // The set-0 descriptor: one dynamic uniform buffer, written when the buffer is (re)created.
     VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -460,9 +508,8 @@ Status VkBackend::Impl::drawFrame(const core::Frame& frame) {
         core::TracePhaseScope setup(vk.trace(), core::TracePhase::Setup);  // what is created here is cached across frames
         LOCKSTEP_TRY(prepare(frame, recs));
     }
+    // Record and submit, then wait (the render pass leaves colour and depth in TRANSFER_SRC_OPTIMAL).
     LOCKSTEP_TRY(record(frame, recs));
-    // Submit and wait (the render pass leaves colour and depth in TRANSFER_SRC_OPTIMAL).
-    LOCKSTEP_TRY(res.submit(res.frameCmd));
     const auto submitted = std::chrono::steady_clock::now();
     LOCKSTEP_TRY(res.wait());
     timing.waitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
@@ -516,6 +563,8 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
             LOCKSTEP_TRY(pipes.get(key, pipeline));
             passes.push_back({i, pipeline, gpu, list, edges, offset, texSet, key.depthBias, pass.biasUnits, pass.biasFactor, 0, UINT32_MAX, plan.wideViewport || pass.geometryStage(),
                               pass.geometryStage() ? clipPointsViewport : wide, pass.geometryStage()});
+            passes.back().splittable = !edges && !pass.geometryStage() && list->second.topology == core::ff::Topology::TriangleList &&
+                                       key.polygonMode == core::PolygonMode::Fill;
         }
         // Zero-area triangles (plan.zeroArea) go to their own pass and to the geometry-stage passes,
         // or nowhere; the other passes draw runs of the remaining triangles (one triangle at a time
@@ -558,61 +607,79 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
     return {};
 }
 
-// Clear, then the recorded passes in order.
-Status VkBackend::Impl::record(const core::Frame& frame, const std::vector<Recorded>& recs) {
+// Clear, then the recorded passes in order, in one submission or several: the last signals the
+// fence.
+//
+// Several, because of how lavapipe runs them (Mesa 22.3): its queue thread replays a submission
+// into llvmpipe, which shades the vertices and bins the triangles in that thread, and hands the
+// binned scene to its raster threads only when the submission ends. In one submission the raster
+// threads wait for all the binning, and the binning thread then waits for them. Cut in two, the
+// second half is binned while the first is rasterised. Each submission is its own render pass
+// (the first clears, the others load), and nothing between them waits: lavapipe skips a
+// submission's first and last barrier. The pixels are the same: the same triangles reach the same
+// tiles in the same order. docs/performance.md measures what it gains.
+Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& recs) {
     core::Trace* trace = vk.trace();
-    const VkCommandBuffer cmd = res.frameCmd;
-    LOCKSTEP_TRY(res.begin(cmd));
+    std::uint64_t total = 0;
+    for (const Recorded& r : recs) total += indexCount(r);
+    const std::size_t wanted = submissions > 0 ? std::size_t(submissions) : total >= kSplitIndices ? kSubmissions : 1;
+    const std::vector<std::size_t> ends = cut(recs, wanted);
     VkClearValue clears[2];
     clears[0].color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
     clears[1].depthStencil = {d24ClearDepth(frame.clearDepth), 0};
-    VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    rbi.renderPass = pipes.renderPass;
-    rbi.framebuffer = framebuffer;
-    rbi.renderArea = {{0, 0}, {uint32_t(width), uint32_t(height)}};
-    rbi.clearValueCount = 2;
-    rbi.pClearValues = clears;
-    vk.CmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
     const core::Viewport v = frame.effectiveViewport();
     const VkViewport viewport{float(v.x), float(v.y), float(v.width), float(v.height), float(frame.depthNear), float(frame.depthFar)};
-    vk.CmdSetViewport(cmd, 0, 1, &viewport);  // positive height: memory row 0 = GL window row 0
     const VkRect2D scissor{{0, 0}, {uint32_t(width), uint32_t(height)}};
-    vk.CmdSetScissor(cmd, 0, 1, &scissor);
-    VkPipeline bound = VK_NULL_HANDLE;
-    for (const Recorded& r : recs) {
-        const core::Draw& d = frame.draws[r.draw];
-        if (r.list->second.indices.empty()) continue;
-        if (trace) trace->beginNode(d.name);
-        if (r.pipeline != bound) {
-            vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline);
-            bound = r.pipeline;
+    const std::size_t n = ends.size();
+    lastSubmissions = n;
+    for (std::size_t k = 0, next = 0; k < n; ++k) {
+        VkCommandBuffer cmd = VK_NULL_HANDLE;
+        LOCKSTEP_TRY(res.beginFrameChunk(k, cmd));
+        VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+        rbi.renderPass = n == 1 ? pipes.renderPass : k == 0 ? pipes.renderPassFirst : k + 1 == n ? pipes.renderPassLast : pipes.renderPassMiddle;
+        rbi.framebuffer = framebuffer;
+        rbi.renderArea = {{0, 0}, {uint32_t(width), uint32_t(height)}};
+        rbi.clearValueCount = k == 0 ? 2 : 0;
+        rbi.pClearValues = k == 0 ? clears : nullptr;
+        vk.CmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
+        vk.CmdSetViewport(cmd, 0, 1, &viewport);  // positive height: memory row 0 = GL window row 0
+        vk.CmdSetScissor(cmd, 0, 1, &scissor);
+        VkPipeline bound = VK_NULL_HANDLE;
+        for (; next < ends[k]; ++next) {
+            const Recorded& r = recs[next];
+            const core::Draw& d = frame.draws[r.draw];
+            if (r.list->second.indices.empty()) continue;
+            if (trace) trace->beginNode(d.name);
+            if (r.pipeline != bound) {
+                vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline);
+                bound = r.pipeline;
+            }
+            if (r.dynamicBias)  // (only then: setting state a pipeline does not declare dynamic is invalid, VUID-vkCmdDrawIndexed-None-02859)
+                // glPolygonOffset(factor, units): constant = units (lavapipe and llvmpipe scale units by
+                // the same depth-format rule), slope = factor.
+                vk.CmdSetDepthBias(cmd, r.biasUnits, 0.0f, r.biasFactor);
+            const VkDescriptorSet sets[2] = {descriptorSet, r.textureSet};
+            vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.layout, 0, 2, sets, 1, &r.offset);
+            const VkDeviceSize offs[6] = {0, 0, 0, 0, 0, 0};
+            if (r.edges) {
+                const VkBuffer vbs[6] = {r.edges->positions.buffer, r.edges->normals.buffer, r.edges->colors.buffer, r.edges->texcoords.buffer,
+                                         r.edges->corners.buffer, r.edges->internal.buffer};
+                vk.CmdBindVertexBuffers(cmd, 0, 6, vbs, offs);
+                vk.CmdBindIndexBuffer(cmd, r.edges->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+            } else {
+                const VkBuffer vbs[4] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer, r.mesh->texcoords.buffer};
+                vk.CmdBindVertexBuffers(cmd, 0, 4, vbs, offs);
+                vk.CmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
+            }
+            if (r.wideViewport) vk.CmdSetViewport(cmd, 0, 1, &r.viewport);  // wide points and lines: GL does not cut them at its viewport
+            vk.CmdDrawIndexed(cmd, uint32_t(indexCount(r)), 1, r.first, 0, 0);
+            if (r.wideViewport) vk.CmdSetViewport(cmd, 0, 1, &viewport);
         }
-        if (r.dynamicBias)  // (only then: setting state a pipeline does not declare dynamic is invalid, VUID-vkCmdDrawIndexed-None-02859)
-            // glPolygonOffset(factor, units): constant = units (lavapipe and llvmpipe scale units by
-            // the same depth-format rule), slope = factor.
-            vk.CmdSetDepthBias(cmd, r.biasUnits, 0.0f, r.biasFactor);
-        const VkDescriptorSet sets[2] = {descriptorSet, r.textureSet};
-        vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.layout, 0, 2, sets, 1, &r.offset);
-        const VkDeviceSize offs[6] = {0, 0, 0, 0, 0, 0};
-        if (r.edges) {
-            const VkBuffer vbs[6] = {r.edges->positions.buffer, r.edges->normals.buffer, r.edges->colors.buffer, r.edges->texcoords.buffer,
-                                     r.edges->corners.buffer, r.edges->internal.buffer};
-            vk.CmdBindVertexBuffers(cmd, 0, 6, vbs, offs);
-            vk.CmdBindIndexBuffer(cmd, r.edges->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-        } else {
-            const VkBuffer vbs[4] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer, r.mesh->texcoords.buffer};
-            vk.CmdBindVertexBuffers(cmd, 0, 4, vbs, offs);
-            vk.CmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
-        }
-        const uint32_t all = r.edges ? r.edges->count : uint32_t(r.list->second.indices.size());
-        const uint32_t count = r.count == UINT32_MAX ? all : r.count;
-        if (r.wideViewport) vk.CmdSetViewport(cmd, 0, 1, &r.viewport);  // wide points and lines: GL does not cut them at its viewport
-        vk.CmdDrawIndexed(cmd, count, 1, r.first, 0, 0);
-        if (r.wideViewport) vk.CmdSetViewport(cmd, 0, 1, &viewport);
+        if (trace) trace->endNode();
+        vk.CmdEndRenderPass(cmd);
+        VK_TRY(vk.EndCommandBuffer(cmd));
+        LOCKSTEP_TRY(res.submit(cmd, k + 1 == n));
     }
-    if (trace) trace->endNode();
-    vk.CmdEndRenderPass(cmd);
-    VK_TRY(vk.EndCommandBuffer(cmd));
     return {};
 }
 
@@ -690,6 +757,8 @@ bool VkBackend::lastTiming(core::FrameTiming& out) const {
     return true;
 }
 
+void VkBackend::setSubmissions(int submissions) { impl_->submissions = submissions; }
+std::size_t VkBackend::lastSubmissionCount() const { return impl_->lastSubmissions; }
 std::size_t VkBackend::validationMessageCount() const { return impl_->ctx.messages.size(); }
 const std::vector<std::string>& VkBackend::validationMessages() const { return impl_->ctx.messages; }
 const std::vector<std::string>& VkBackend::validationAdvice() const { return impl_->ctx.advice; }

@@ -29,6 +29,7 @@ struct VkOptions {
     std::string deviceHint;   // substring of VkPhysicalDeviceProperties::deviceName; "" prefers llvmpipe
     core::Trace* trace = nullptr;  // when set, the set-up's calls are traced too (phase Setup)
     bool textbookShader = false;   // ff_textbook.vert instead of ff.vert (`--shader textbook`: the lesson, not exact)
+    int submissions = 0;           // a frame's draws in this many submissions (0: automatic)
 };
 
 class VkBackend : public core::Backend {
@@ -54,6 +55,10 @@ public:
     void setTrace(core::Trace* trace);
 
     // Validation-layer messages (severity >= warning, or any validation-type message) since creation.
+    // How many submissions the next frames are cut into (VkOptions::submissions), and how many the
+    // last draw() cut its frame into (see record() in vk_backend.cpp).
+    void setSubmissions(int submissions);
+    std::size_t lastSubmissionCount() const;
     std::size_t validationMessageCount() const;
     const std::vector<std::string>& validationMessages() const;
     // Best-practices and performance warnings (with the layer's best-practices checks on:

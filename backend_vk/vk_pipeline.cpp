@@ -172,22 +172,39 @@ Status VkPipelines::create(Vk& vk, const VkContext& ctx, shaders::ShaderKind kin
     return createModules(kind);
 }
 
-// Clear colour + depth, store both, end in transfer-source layout (for the readback copies).
+// The render passes of a frame. One pass: clear colour + depth, store both, end in transfer-source
+// layout (for the readback copies). A frame cut into several submissions (see VkBackend's record())
+// begins with `first` (clear, ends in attachment layouts), goes on with `middle` (load, keeps them)
+// and ends with `last` (load, ends in transfer-source layout). All four are compatible: they differ
+// only in load operations and layouts, so one pipeline serves them all.
 Status VkPipelines::createRenderPass() {
+    const VkImageLayout colorAtt = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, depthAtt = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    const VkImageLayout src = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, none = VK_IMAGE_LAYOUT_UNDEFINED;
+    LOCKSTEP_TRY(createRenderPass(true, none, none, src, src, renderPass));
+    LOCKSTEP_TRY(createRenderPass(true, none, none, colorAtt, depthAtt, renderPassFirst));
+    LOCKSTEP_TRY(createRenderPass(false, colorAtt, depthAtt, colorAtt, depthAtt, renderPassMiddle));
+    return createRenderPass(false, colorAtt, depthAtt, src, src, renderPassLast);
+}
+
+Status VkPipelines::createRenderPass(bool clear, VkImageLayout colorIn, VkImageLayout depthIn, VkImageLayout colorOut, VkImageLayout depthOut,
+                                     VkRenderPass& out) {
     Vk& vk = *vk_;
+    const VkAttachmentLoadOp load = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
     VkAttachmentDescription att[2]{};
     att[0].format = kColorFormat;
     att[0].samples = VK_SAMPLE_COUNT_1_BIT;
-    att[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att[0].loadOp = load;
     att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    att[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    att[0].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    att[0].initialLayout = colorIn;
+    att[0].finalLayout = colorOut;
     att[1] = att[0];
     att[1].format = kDepthFormat;
-    att[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att[1].stencilLoadOp = load;
     att[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_STORE;
+    att[1].initialLayout = depthIn;
+    att[1].finalLayout = depthOut;
     VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
     VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
     VkSubpassDescription sub{};
@@ -195,20 +212,26 @@ Status VkPipelines::createRenderPass() {
     sub.colorAttachmentCount = 1;
     sub.pColorAttachments = &colorRef;
     sub.pDepthStencilAttachment = &depthRef;
+    // Before: the last frame's readback copies, or the frame's pass before this one. After: the
+    // readback copies, or the next pass. The same dependencies in all four (compatible render
+    // passes must not differ in them).
+    const VkPipelineStageFlags attachmentStages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
+                                                  VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    const VkAccessFlags attachmentWrites = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    const VkAccessFlags attachmentAccess = attachmentWrites | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT;
     VkSubpassDependency deps[2]{};
     deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
     deps[0].dstSubpass = 0;
-    deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
-    deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
-    deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT;
+    deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT | attachmentStages;
+    deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT | attachmentWrites;
+    deps[0].dstStageMask = attachmentStages;
+    deps[0].dstAccessMask = attachmentAccess;
     deps[1].srcSubpass = 0;
     deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
     deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-    deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
-    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    deps[1].srcAccessMask = attachmentWrites;
+    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT | attachmentStages;
+    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT | attachmentAccess;
     VkRenderPassCreateInfo rpi{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
     rpi.attachmentCount = 2;
     rpi.pAttachments = att;
@@ -216,7 +239,7 @@ Status VkPipelines::createRenderPass() {
     rpi.pSubpasses = &sub;
     rpi.dependencyCount = 2;
     rpi.pDependencies = deps;
-    VK_TRY(vk.CreateRenderPass(ctx_->device, &rpi, nullptr, &renderPass));
+    VK_TRY(vk.CreateRenderPass(ctx_->device, &rpi, nullptr, &out));
     return {};
 }
 
@@ -293,8 +316,11 @@ void VkPipelines::destroy() {
     if (layout) vk.DestroyPipelineLayout(device, layout, nullptr);
     if (textureSetLayout) vk.DestroyDescriptorSetLayout(device, textureSetLayout, nullptr);
     if (setLayout) vk.DestroyDescriptorSetLayout(device, setLayout, nullptr);
-    if (renderPass) vk.DestroyRenderPass(device, renderPass, nullptr);
-    layout = VK_NULL_HANDLE; textureSetLayout = setLayout = VK_NULL_HANDLE; renderPass = VK_NULL_HANDLE;
+    for (VkRenderPass* rp : {&renderPass, &renderPassFirst, &renderPassMiddle, &renderPassLast}) {
+        if (*rp) vk.DestroyRenderPass(device, *rp, nullptr);
+        *rp = VK_NULL_HANDLE;
+    }
+    layout = VK_NULL_HANDLE; textureSetLayout = setLayout = VK_NULL_HANDLE;
 }
 
 Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {

@@ -48,7 +48,8 @@ PipelineKey pipelineKey(const core::ff::DrawPlan& plan, const core::ff::RasterPa
 
 class VkPipelines {
 public:
-    VkRenderPass renderPass = VK_NULL_HANDLE;
+    VkRenderPass renderPass = VK_NULL_HANDLE;  // a frame in one submission
+    VkRenderPass renderPassFirst = VK_NULL_HANDLE, renderPassMiddle = VK_NULL_HANDLE, renderPassLast = VK_NULL_HANDLE;  // in several
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;         // set 0: the per-draw FFUniforms (dynamic offset)
     VkDescriptorSetLayout textureSetLayout = VK_NULL_HANDLE;  // set 1: the combined image sampler
     VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -61,6 +62,7 @@ public:
 
 private:
     core::Status createRenderPass();
+    core::Status createRenderPass(bool clear, VkImageLayout colorIn, VkImageLayout depthIn, VkImageLayout colorOut, VkImageLayout depthOut, VkRenderPass& out);
     core::Status createLayouts();
     core::Status createModules(shaders::ShaderKind kind);
 

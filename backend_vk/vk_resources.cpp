@@ -41,6 +41,27 @@ Status VkResources::begin(VkCommandBuffer c) {
     return {};
 }
 
+Status VkResources::beginFrameChunk(std::size_t k, VkCommandBuffer& out) {
+    if (k == 0) {
+        if (frameCmds_.empty()) frameCmds_.push_back(frameCmd);
+        VK_TRY(vk_->ResetCommandPool(ctx_->device, pools_[0], 0));
+    }
+    while (frameCmds_.size() <= k) {
+        VkCommandBufferAllocateInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        cbi.commandPool = pools_[0];
+        cbi.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        cbi.commandBufferCount = 1;
+        VkCommandBuffer c = VK_NULL_HANDLE;
+        VK_TRY(vk_->AllocateCommandBuffers(ctx_->device, &cbi, &c));
+        frameCmds_.push_back(c);
+    }
+    out = frameCmds_[k];
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_TRY(vk_->BeginCommandBuffer(out, &bi));
+    return {};
+}
+
 void VkResources::destroy() {
     if (!vk_ || !ctx_->device) return;
     for (Block& blk : blocks_) vk_->FreeMemory(ctx_->device, blk.memory, nullptr);
@@ -51,6 +72,7 @@ void VkResources::destroy() {
         pool = VK_NULL_HANDLE;
     }
     fence_ = VK_NULL_HANDLE;
+    frameCmds_.clear();
 }
 
 Status VkResources::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Buffer& b, const char* what) {
@@ -231,11 +253,15 @@ Status VkResources::uploadTexture(int w, int h, const std::uint8_t* rgba, ImageG
     return {};
 }
 
-Status VkResources::submit(VkCommandBuffer c) {
+Status VkResources::submit(VkCommandBuffer c, bool signal) {
     Vk& vk = *vk_;
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     si.commandBufferCount = 1;
     si.pCommandBuffers = &c;
+    if (!signal) {
+        VK_TRY(vk.QueueSubmit(ctx_->queue, 1, &si, VK_NULL_HANDLE));
+        return {};
+    }
     VK_TRY(vk.ResetFences(ctx_->device, 1, &fence_));
     VK_TRY(vk.QueueSubmit(ctx_->queue, 1, &si, fence_));
     return {};

@@ -70,8 +70,13 @@ public:
     // SHADER_READ_ONLY_OPTIMAL. Submits on uploadCmd and waits.
     core::Status uploadTexture(int w, int h, const std::uint8_t* rgba, ImageGpu& out);
 
-    // Submits one recorded command buffer (submit) and waits for it on the fence (wait).
-    core::Status submit(VkCommandBuffer c);
+    // Begins the frame's command buffer number `k` (0 = frameCmd; the others are allocated from
+    // its pool when first needed). k = 0 resets the pool, which frees none of them.
+    core::Status beginFrameChunk(std::size_t k, VkCommandBuffer& out);
+
+    // Submits one recorded command buffer (submit; signalling the fence unless `signal` is false)
+    // and waits for the fence (wait).
+    core::Status submit(VkCommandBuffer c, bool signal = true);
     core::Status wait();
     core::Status submitAndWait(VkCommandBuffer c) {
         LOCKSTEP_TRY(submit(c));
@@ -103,6 +108,7 @@ private:
     const VkContext* ctx_ = nullptr;
     VkCommandPool pools_[3] = {};  // of frameCmd, readCmd, uploadCmd
     VkFence fence_ = VK_NULL_HANDLE;
+    std::vector<VkCommandBuffer> frameCmds_;  // frameCmd, then the further ones of beginFrameChunk()
 };
 
 }  // namespace lockstep::backend_vk

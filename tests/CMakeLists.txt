@@ -32,6 +32,11 @@ target_link_libraries(lockstep_vk_bp_tests PRIVATE lockstep_core lockstep_vk GTe
 target_compile_definitions(lockstep_vk_bp_tests PRIVATE LOCKSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lockstep_vk_bp_tests TEST_PREFIX "vk." DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_env}")
 
+# A frame cut into several Vulkan submissions renders what one submission does (models, generated frames).
+add_executable(lockstep_vk_submission_tests test_vk_submissions.cpp)
+target_link_libraries(lockstep_vk_submission_tests PRIVATE lockstep_core lockstep_vk GTest::gtest_main)
+gtest_discover_tests(lockstep_vk_submission_tests TEST_PREFIX "vk." DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_env}")
+
 # Every model at many times and both control extremes at 512x512 (one GL driver: OSMesa).
 add_executable(lockstep_sweep_tests test_model_sweep.cpp ${PROJECT_SOURCE_DIR}/app/diagnose.cpp)
 target_link_libraries(lockstep_sweep_tests PRIVATE lockstep_core lockstep_gl lockstep_vk GTest::gtest_main)

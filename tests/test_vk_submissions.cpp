@@ -1,0 +1,118 @@
+// A frame cut into several submissions (backend_vk's record(): each its own render pass, the first
+// clearing, the others loading, triangle lists split between two triangles) renders the same
+// colour and depth, bit for bit, as the same frame in one submission: every built-in model at random
+// times and control values, and generated frames of every feature the fuzzer knows.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "backend_vk/vk_backend.h"
+#include "core/fuzz/fuzz_case.h"
+#include "core/image.h"
+#include "core/io/case_file.h"
+#include "core/models.h"
+#include "core/scene.h"
+
+using namespace lockstep;
+
+namespace {
+
+constexpr int kSize = 96;
+
+struct Vk {
+    std::unique_ptr<backend_vk::VkBackend> b;
+    core::Status status;
+};
+
+Vk& vk() {
+    static Vk v = [] {
+        Vk r;
+        backend_vk::VkOptions o;
+        o.validation = true;
+        r.status = backend_vk::createVkBackend(o, r.b);
+        return r;
+    }();
+    return v;
+}
+
+// Renders `f` in one submission, then cut automatically, in 3 and in 7; every image must equal the
+// first. Returns the automatic submission count.
+std::size_t expectSame(const core::Frame& f) {
+    backend_vk::VkBackend& b = *vk().b;
+    core::Image ref;
+    b.setSubmissions(1);
+    core::Status s = b.render(f, ref);
+    EXPECT_TRUE(s.ok()) << s.message();
+    if (!s.ok()) return 0;
+    EXPECT_EQ(b.lastSubmissionCount(), 1u);
+    std::size_t automatic = 0;
+    for (int n : {0, 3, 7}) {
+        core::Image im;
+        const std::size_t before = b.validationMessageCount();
+        b.setSubmissions(n);
+        s = b.render(f, im);
+        EXPECT_TRUE(s.ok()) << s.message();
+        if (!s.ok()) continue;
+        EXPECT_EQ(b.validationMessageCount(), before) << (b.validationMessages().empty() ? "" : b.validationMessages().back());
+        const core::Comparison c = core::compare(ref, im, core::Tolerance{});
+        EXPECT_TRUE(c.pass()) << b.lastSubmissionCount() << " submissions: " << c.summary();
+        if (n == 0) automatic = b.lastSubmissionCount();
+        else EXPECT_LE(b.lastSubmissionCount(), std::size_t(n));
+    }
+    b.setSubmissions(0);
+    return automatic;
+}
+
+TEST(VkSubmissions, EveryModelAtRandomTimesAndControls) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    std::mt19937_64 rng(20261225);
+    for (const core::ModelInfo& info : core::builtinModels()) {
+        const core::Scene scene = info.build();
+        for (int k = 0; k < 3; ++k) {
+            const double t = std::uniform_real_distribution<double>(0.0, scene.duration)(rng);
+            core::ControlValues values;
+            for (const core::Control& c : scene.controls) values[c.name] = std::uniform_real_distribution<double>(c.min, c.max)(rng);
+            SCOPED_TRACE(info.name + " at t=" + std::to_string(t));
+            const core::Frame f = core::evaluate(scene, t, values, kSize, kSize);
+            // The models are large enough to be cut in two by default.
+            EXPECT_EQ(expectSame(f), 2u);
+            if (HasFailure()) return;
+        }
+    }
+}
+
+TEST(VkSubmissions, GeneratedFrames) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    std::size_t cut = 0, whole = 0;
+    for (std::uint64_t i = 0; i < 60; ++i) {
+        const core::fuzz::Generated g = core::fuzz::generateCase(20261225, i, 0.0);
+        core::io::Case c;
+        const core::Status s = core::io::parseCase(g.doc.dump(), "generated.json", c);
+        ASSERT_TRUE(s.ok()) << s.message();
+        c.frame.width = c.frame.height = kSize;
+        SCOPED_TRACE("generated frame " + std::to_string(i) + ": " + g.doc.dump().substr(0, 400));
+        (expectSame(c.frame) > 1 ? cut : whole)++;
+        if (HasFailure()) return;
+    }
+    // Small frames stay in one submission by default; the forced counts cut them all.
+    EXPECT_GT(whole, 0u);
+}
+
+// A single triangle list is split between two of its triangles: two submissions, not one.
+TEST(VkSubmissions, OneLargeDrawIsSplit) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    const core::Scene scene = core::builtinModels()[0].build();
+    core::Frame f = core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
+    ASSERT_FALSE(f.draws.empty());
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < f.draws.size(); ++i)
+        if (f.draws[i].mesh->vertexCount() > f.draws[largest].mesh->vertexCount()) largest = i;
+    f.draws = {f.draws[largest]};
+    expectSame(f);
+    vk().b->setSubmissions(7);
+    core::Image im;
+    ASSERT_TRUE(vk().b->render(f, im).ok());
+    EXPECT_EQ(vk().b->lastSubmissionCount(), 7u) << "a draw of " << f.draws[0].mesh->vertexCount() << " vertices was not split";
+}
+
+}  // namespace
