@@ -97,6 +97,7 @@ std::vector<std::string> allConfigNames() {
     for (const auto& p : kPaths) v.push_back(std::string("egl-") + p.key);
     v.push_back("zink-model");
     v.push_back("vk");
+    v.push_back("vk-1");  // what cutting a frame in two submissions gains (backend_vk's record())
     return v;
 }
 
@@ -108,10 +109,13 @@ core::Status parseConfig(const std::string& name, Config& c) {
         c.label = "Lockstep Vulkan on lavapipe";
         return {};
     }
-    if (name.rfind("vk-", 0) == 0) {
+    if (name.rfind("vk-", 0) == 0) {  // vk-N: each frame in N submissions (vk: automatic)
+        const std::string n = name.substr(3);
+        if (n.empty() || n.size() > 2 || n.find_first_not_of("0123456789") != std::string::npos || std::stoi(n) < 1)
+            return core::Status::error("lockstep bench: configuration '" + name + "': expected vk-N with N from 1 to 99 (submissions per frame)");
         c.vk = true;
-        c.vkSubmissions = std::atoi(name.c_str() + 3);
-        c.label = "Lockstep Vulkan on lavapipe, " + name.substr(3) + " submissions";
+        c.vkSubmissions = std::stoi(n);
+        c.label = "Lockstep Vulkan on lavapipe, " + n + (n == "1" ? " submission" : " submissions") + " per frame";
         return {};
     }
     const auto dash = name.find('-');
@@ -120,7 +124,7 @@ core::Status parseConfig(const std::string& name, Config& c) {
     if (drv == "osmesa") c.driver = backend_gl::GlDriver::OSMesa, dl = "llvmpipe GL (OSMesa)";
     else if (drv == "egl") c.driver = backend_gl::GlDriver::Egl, dl = "llvmpipe GL (EGL)";
     else if (drv == "zink") c.driver = backend_gl::GlDriver::Zink, dl = "zink GL on lavapipe";
-    else return core::Status::error("lockstep bench: configuration '" + name + "': expected vk or osmesa|egl|zink-model|imm|ae|da|de|bo");
+    else return core::Status::error("lockstep bench: configuration '" + name + "': expected vk, vk-N or osmesa|egl|zink-model|imm|ae|da|de|bo");
     if (path == "model") {
         c.label = dl + ", the model's own paths";
         return {};
@@ -644,7 +648,7 @@ void addBench(CLI::App& app, int& result) {
     cmd->add_option("--models", a->models, "only these built-in models (comma-separated)");
     cmd->add_option("--sweeps", a->sweeps, "only these groups: model, floor, tris, nodes, res, lights, fill, raster");
     cmd->add_option("--workloads", a->workloads, "exactly these workloads (names as in docs/bench.md), instead of the defaults");
-    cmd->add_option("--configs", a->configs, "only these configurations (default: all 13; see docs/bench.md)");
+    cmd->add_option("--configs", a->configs, "only these configurations (default: all 14; see docs/bench.md)");
     cmd->add_option("--reps", a->reps, "timed repetitions per workload and configuration (default 15, --quick 3)");
     cmd->add_option("--model-reps", a->modelReps, "timed repetitions of model/* and raster/* workloads (default max(--reps, 61), --quick: --reps)");
     cmd->add_option("--processes", a->processes, "process rounds: the models run in this many fresh processes per configuration, their repetitions shared out (default 3, --quick 1)");

@@ -36,7 +36,7 @@ for w in r["workloads"]:
     p = [q for q in r.get("paired_ratios", []) if q["workload"] == w["name"] and q["vk_over"] == "osmesa-model" and q["metric"] == "draw" and q["threads"] == t0]
     if len(p) != 1 or not (0 < p[0]["lo95"] <= p[0]["median"] <= p[0]["hi95"]):
         errors.append(f"{w['name']}: no paired VK/GL ratio, or one outside its interval: {p}")
-if len(configs) < 13:
+if len(configs) < 14:
     errors.append(f"only {len(configs)} configurations: {sorted(configs)}")
 if not any(g["vk_over"] == "osmesa-model" for g in r.get("geomeans", [])):
     errors.append("no VK/GL geomean")
