@@ -81,6 +81,7 @@ struct Config {
     int vkSubmissions = 0;  // VkOptions::submissions
     backend_gl::GlDriver driver = backend_gl::GlDriver::OSMesa;
     bool setSubmission = false;  // false: each draw keeps the model's own path
+    bool midFrameFlush = false;  // NAME+flush: GlBackend::setMidFrameFlush
     core::Submission submission = core::Submission::BufferObject;
 };
 
@@ -101,9 +102,14 @@ std::vector<std::string> allConfigNames() {
     return v;
 }
 
-core::Status parseConfig(const std::string& name, Config& c) {
+core::Status parseConfig(const std::string& fullName, Config& c) {
     c = Config{};
-    c.name = name;
+    c.name = fullName;
+    std::string name = fullName;
+    if (name.size() > 6 && name.compare(name.size() - 6, 6, "+flush") == 0 && name.rfind("vk", 0) != 0) {
+        name.resize(name.size() - 6);
+        c.midFrameFlush = true;
+    }
     if (name == "vk") {
         c.vk = true;
         c.label = "Lockstep Vulkan on lavapipe";
@@ -124,7 +130,8 @@ core::Status parseConfig(const std::string& name, Config& c) {
     if (drv == "osmesa") c.driver = backend_gl::GlDriver::OSMesa, dl = "llvmpipe GL (OSMesa)";
     else if (drv == "egl") c.driver = backend_gl::GlDriver::Egl, dl = "llvmpipe GL (EGL)";
     else if (drv == "zink") c.driver = backend_gl::GlDriver::Zink, dl = "zink GL on lavapipe";
-    else return core::Status::error("lockstep bench: configuration '" + name + "': expected vk, vk-N or osmesa|egl|zink-model|imm|ae|da|de|bo");
+    else return core::Status::error("lockstep bench: configuration '" + name + "': expected vk, vk-N or osmesa|egl|zink-model|imm|ae|da|de|bo (GL ones with an optional +flush)");
+    if (c.midFrameFlush) dl += ", glFlush mid-frame";
     if (path == "model") {
         c.label = dl + ", the model's own paths";
         return {};
@@ -247,6 +254,7 @@ int runChild(const std::string& configName) {
     } else {
         std::unique_ptr<backend_gl::GlBackend> b;
         st = backend_gl::createGlBackend(c.driver, b);
+        if (b) b->setMidFrameFlush(c.midFrameFlush);
         backend = std::move(b);
     }
     if (!st) { say("error\t" + oneLine(st.message())); return kFailure; }

@@ -44,7 +44,7 @@ namespace lockstep::backend_gl {
     X(PolygonMode) X(Color4fv) X(Color4f) X(Normal3f) X(TexCoord2f) X(Vertex4f) X(Materialfv)      \
     X(Materialf) X(Begin) X(End) X(ArrayElement) X(EnableClientState) X(DisableClientState)        \
     X(VertexPointer) X(NormalPointer) X(ColorPointer) X(TexCoordPointer) X(DrawArrays)             \
-    X(DrawElements) X(Finish) X(ReadPixels) X(PixelStorei) X(GenBuffers) X(BindBuffer)             \
+    X(DrawElements) X(Finish) X(Flush) X(ReadPixels) X(PixelStorei) X(GenBuffers) X(BindBuffer)             \
     X(BufferData) X(DeleteBuffers) X(GenTextures) X(BindTexture) X(TexImage2D) X(TexParameteri)   \
     X(TexEnvi) X(DeleteTextures) X(PolygonOffset)
 #define LOCKSTEP_GL_FBO_FUNCS(X)                                                                 \
@@ -199,6 +199,7 @@ public:
     void DrawArrays(GLenum m, GLint first, GLsizei n) { rec("glDrawArrays", Mode{m}, first, n); arraysDrawn(); fn.DrawArrays(m, first, n); }
     void DrawElements(GLenum m, GLsizei n, GLenum t, const void* p) { rec("glDrawElements", Mode{m}, n, En{t}, ptrArg(elementBuffer_, p)); arraysDrawn(); fn.DrawElements(m, n, t, p); }
     void Finish() { rec("glFinish"); fn.Finish(); }
+    void Flush() { rec("glFlush"); fn.Flush(); }
     void ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* p) { rec("glReadPixels", x, y, w, h, En{f}, En{t}, Txt{"pixels"}); fn.ReadPixels(x, y, w, h, f, t, p); }
     void PixelStorei(GLenum p, GLint v) { if (core::TraceCall* c = rec("glPixelStorei", En{p}, v)) { st(c, "pixel store " + traceArg(En{p})); } fn.PixelStorei(p, v); }
     void GenBuffers(GLsizei n, GLuint* b) { fn.GenBuffers(n, b); created(rec("glGenBuffers", n, Uv{b, n}), b, n); }

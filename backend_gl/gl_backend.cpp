@@ -182,6 +182,7 @@ struct GlBackend::Impl {
     Gl gl;
     core::DeviceInfo info;
     GLint maxStack = 32, maxRenderbuffer = 0;
+    bool midFrameFlush = false;  // setMidFrameFlush()
     GLuint fbo = 0, colorRb = 0, depthRb = 0;
     int targetW = 0, targetH = 0;
     bool drawn = false;
@@ -552,7 +553,16 @@ struct GlBackend::Impl {
     }
 
     Status draws(const core::Frame& f) {
+        std::size_t total = 0, done = 0;  // vertices, for setMidFrameFlush()
+        bool flushed = !midFrameFlush;
+        if (midFrameFlush)
+            for (const core::Draw& d : f.draws) total += d.mesh ? d.mesh->vertexCount() : 0;
         for (std::size_t i = 0; i < f.draws.size(); ++i) {
+            if (!flushed && total >= 3000 && done * 2 >= total) {
+                gl.Flush();
+                flushed = true;
+            }
+            if (f.draws[i].mesh) done += f.draws[i].mesh->vertexCount();
             const core::Draw& d = f.draws[i];
             const std::string label = drawLabel(i, d);
             if (core::Trace* t = gl.trace()) t->beginNode(d.name);  // the draw's calls, chain pops and pushes included
@@ -592,6 +602,7 @@ GlBackend::~GlBackend() = default;
 
 core::DeviceInfo GlBackend::device() const { return impl_->info; }
 GlDriver GlBackend::driver() const { return impl_->driver; }
+void GlBackend::setMidFrameFlush(bool on) { impl_->midFrameFlush = on; }
 void GlBackend::setTrace(core::Trace* trace) {
     impl_->gl.setTrace(trace);
     if (impl_->ctx) impl_->ctx->trace = trace;

@@ -109,6 +109,11 @@ public:
 
     GlDriver driver() const;
 
+    // Experiment (`lockstep bench --configs osmesa-model+flush`): a glFlush once the draws issued
+    // so far hold half the frame's vertices (frames of 3000 or more), the GL counterpart of the
+    // Vulkan backend's two submissions. Off by default: the manual's frame ends with one glFinish.
+    void setMidFrameFlush(bool on);
+
 private:
     struct Impl;
     explicit GlBackend(std::unique_ptr<Impl> impl);

@@ -62,6 +62,30 @@ TEST_P(ModelParity, FourTimesAndControlExtremes) {
     }
 }
 
+// GlBackend::setMidFrameFlush (the bench's `+flush` configurations) changes when llvmpipe starts
+// rasterising, not what: the same pixels as the manual's frame, and as Vulkan's.
+TEST(ModelParityFlush, MidFrameFlushRendersTheSamePixels) {
+    auto& b = tests::backends();
+    ASSERT_TRUE(b.glStatus.ok()) << b.glStatus.message();
+    ASSERT_TRUE(b.vkStatus.ok()) << b.vkStatus.message();
+    const auto& models = core::builtinModels();
+    for (std::size_t m = 0; m < models.size(); m += 4) {
+        const core::Scene scene = models[m].build();
+        const double t = 0.61 * scene.duration;
+        SCOPED_TRACE(models[m].name);
+        const core::Frame f = core::evaluate(scene, t, {}, kSize, kSize);
+        core::Image plain, flushed, vk;
+        ASSERT_TRUE(b.gl->render(f, plain).ok());
+        b.gl->setMidFrameFlush(true);
+        const core::Status s = b.gl->render(f, flushed);
+        b.gl->setMidFrameFlush(false);
+        ASSERT_TRUE(s.ok()) << s.message();
+        ASSERT_TRUE(b.vk->render(f, vk).ok());
+        EXPECT_TRUE(core::compare(plain, flushed, core::Tolerance{}).pass()) << core::compare(plain, flushed, core::Tolerance{}).summary();
+        EXPECT_TRUE(core::compare(flushed, vk, core::Tolerance{}).pass()) << core::compare(flushed, vk, core::Tolerance{}).summary();
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Builtin, ModelParity, ::testing::Range<std::size_t>(0, 25),
                          [](const ::testing::TestParamInfo<std::size_t>& i) {
                              std::string n = core::builtinModels()[i.param].name;
