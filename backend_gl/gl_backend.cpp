@@ -217,9 +217,14 @@ struct GlBackend::Impl {
     }
 
     Status check(const std::string& where) {
+        return checkLazy([&] { return where; });
+    }
+    // check() whose message `where()` is built only when GL reports an error (once per draw).
+    template <typename Where>
+    Status checkLazy(const Where& where) {
         const GLenum e = gl.GetError();
         if (e == GL_NO_ERROR) return {};
-        std::string msg = "backend_gl: " + where + ": " + glErrorName(e);
+        std::string msg = "backend_gl: " + where() + ": " + glErrorName(e);
         for (int i = 0; i < 8; ++i) {  // drain, so the next frame starts clean
             const GLenum more = gl.GetError();
             if (more == GL_NO_ERROR) break;
@@ -282,12 +287,13 @@ struct GlBackend::Impl {
     }
 
     // core::ff::checkMesh (the checks backend_vk makes too), once per mesh id.
-    Status validate(const core::Mesh& m, const std::string& label) {
+    template <typename Label>
+    Status validate(const core::Mesh& m, const Label& label) {
         if (m.id != 0) {
             auto it = meshFrame.find(m.id);
             if (it != meshFrame.end()) { it->second = frameNo; return {}; }
         }
-        if (Status st = core::ff::checkMesh(m); !st) return Status::error("backend_gl: " + label + ": " + st.message());
+        if (Status st = core::ff::checkMesh(m); !st) return Status::error("backend_gl: " + label() + ": " + st.message());
         if (m.id != 0) meshFrame.emplace(m.id, frameNo);
         return {};
     }
@@ -429,8 +435,9 @@ struct GlBackend::Impl {
         }
     }
 
-    Status validateTexture(const core::Texture& t, const std::string& label) {
-        if (Status st = core::ff::checkTexture(t); !st) return Status::error("backend_gl: " + label + ": " + st.message());
+    template <typename Label>
+    Status validateTexture(const core::Texture& t, const Label& label) {
+        if (Status st = core::ff::checkTexture(t); !st) return Status::error("backend_gl: " + label() + ": " + st.message());
         return {};
     }
 
@@ -564,11 +571,11 @@ struct GlBackend::Impl {
             }
             if (f.draws[i].mesh) done += f.draws[i].mesh->vertexCount();
             const core::Draw& d = f.draws[i];
-            const std::string label = drawLabel(i, d);
+            auto label = [&] { return drawLabel(i, d); };  // built only for a message
             if (core::Trace* t = gl.trace()) t->beginNode(d.name);  // the draw's calls, chain pops and pushes included
-            if (!d.mesh) return Status::error("backend_gl: " + label + " has no mesh");
+            if (!d.mesh) return Status::error("backend_gl: " + label() + " has no mesh");
             if (d.chain.size() > std::size_t(maxStack - 1))
-                return Status::error("backend_gl: " + label + ": node chain has " + std::to_string(d.chain.size()) +
+                return Status::error("backend_gl: " + label() + ": node chain has " + std::to_string(d.chain.size()) +
                                      " levels; GL's modelview stack holds " + std::to_string(maxStack) +
                                      " matrices, so at most " + std::to_string(maxStack - 1) + " levels can be pushed over the view");
             LOCKSTEP_TRY(validate(*d.mesh, label));
@@ -590,7 +597,7 @@ struct GlBackend::Impl {
                 gl.DeleteTextures(1, &tempTexture);
                 tempTexture = 0;
             }
-            LOCKSTEP_TRY(check(label + " (mesh '" + d.mesh->name + "', " + submissionLabel(d.submission) + ")"));
+            LOCKSTEP_TRY(checkLazy([&] { return label() + " (mesh '" + d.mesh->name + "', " + submissionLabel(d.submission) + ")"; }));
             if (core::Trace* t = gl.trace()) t->endNode();
         }
         return {};

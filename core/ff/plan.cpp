@@ -50,16 +50,16 @@ Status checkFrame(const Frame& frame, const DeviceLimits& lim) {
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
         const Draw& d = frame.draws[i];
         const RenderState& s = d.state;
-        const std::string label = drawLabel(i, d);
-        if (!d.mesh) return Status::error(label + " has no mesh");
+        auto label = [&] { return drawLabel(i, d); };  // built only for a message (checked every frame)
+        if (!d.mesh) return Status::error(label() + " has no mesh");
         if (!(s.pointSize >= 1.0f) || float(ffLegacyPointSize(s.pointSize)) > lim.maxPointSize)
-            return Status::error(label + ": point size " + std::to_string(s.pointSize) + " outside 1.." + std::to_string(lim.maxPointSize) +
+            return Status::error(label() + ": point size " + std::to_string(s.pointSize) + " outside 1.." + std::to_string(lim.maxPointSize) +
                                  " (pointSizeRange)");
         if (!(s.lineWidth >= lim.minLineWidth && s.lineWidth <= lim.maxLineWidth))
-            return Status::error(label + ": line width " + std::to_string(s.lineWidth) + " outside " + std::to_string(lim.minLineWidth) + ".." +
+            return Status::error(label() + ": line width " + std::to_string(s.lineWidth) + " outside " + std::to_string(lim.minLineWidth) + ".." +
                                  std::to_string(lim.maxLineWidth) + " (lineWidthRange)");
         if (d.texture)
-            if (Status st = checkTexture(*d.texture); !st) return Status::error(label + ": " + st.message());
+            if (Status st = checkTexture(*d.texture); !st) return Status::error(label() + ": " + st.message());
     }
     return {};
 }
