@@ -242,7 +242,8 @@ private:
     std::vector<Feature> list_;
 };
 
-void frameFeatures(const core::Frame& f, Features& out) {
+// `submissions`: how many the Vulkan backend cut the frame into (VkBackend::lastSubmissionCount).
+void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out) {
     out.add("Clip space and depth", "GL's clip z in [-w, w], window z = z_nd * (far - near) / 2 + (near + far) / 2",
             "VK_EXT_depth_clip_control: VkPipelineViewportDepthClipControlCreateInfoEXT.negativeOneToOne = VK_TRUE in every pipeline, so "
             "Vulkan takes GL's clip z and GL's window-z formula; depth is D24_UNORM_S8_UINT on both sides",
@@ -258,6 +259,14 @@ void frameFeatures(const core::Frame& f, Features& out) {
     out.add("Clear", "glClearColor" + vec(f.clearColor) + ", glClearDepth(" + num(f.clearDepth) + "), glClear(COLOR | DEPTH)",
             "the render pass clears: VkRenderPassBeginInfo.pClearValues (colour as floats, depth as the D24 value GL's clear stores)",
             "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record)");
+    out.add("End of frame", "glFinish: llvmpipe rasterises the whole frame's binned triangles, then returns",
+            submissions > 1 ? std::to_string(submissions) +
+                                  " submissions, each its own render pass (the first clears, the others load), only the last with the fence, "
+                                  "then vkWaitForFences: lavapipe rasterises the first part while it bins the next (a frame of 3000 indices "
+                                  "or more is cut in two)"
+                            : "one submission with the fence, then vkWaitForFences (frames of 3000 indices or more are cut in two, so "
+                              "lavapipe can rasterise the first half while it bins the second)",
+            "backend_vk/vk_backend.cpp (record, cut), docs/design-notes.md");
     if (!f.projection.empty() || !f.view.empty()) {
         std::string ops;
         for (const core::Op& op : f.projection) ops += (ops.empty() ? "" : ", ") + std::string(core::opName(op.kind));
@@ -752,6 +761,7 @@ int run(const ExplainArgs& args) {
     core::Image gl, vk;
     core::Trace glTrace, vkTrace;
     core::ff::DeviceLimits limits;  // the Vulkan device's, which backend_vk plans with
+    std::size_t submissions = 0;
     {
         std::unique_ptr<backend_gl::GlBackend> b;
         core::Status s = backend_gl::createGlBackend(driver, b);
@@ -772,10 +782,11 @@ int run(const ExplainArgs& args) {
         const auto d = b->device();
         r.vkDevice = d.driver + " | " + d.renderer;
         limits = b->limits();
+        submissions = b->lastSubmissionCount();
     }
     r.glCalls = shortened(glTrace, r.glTotal);
     r.vkCalls = shortened(vkTrace, r.vkTotal);
-    frameFeatures(c.frame, r.features);
+    frameFeatures(c.frame, submissions, r.features);
     for (const core::Draw& d : c.frame.draws) drawFeatures(c.frame, d, limits, r.features);
     r.agreement = measure(c, ex, args.glDriver, gl, vk);
 
