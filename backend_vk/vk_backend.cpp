@@ -121,7 +121,7 @@ std::vector<std::size_t> cut(std::vector<Recorded>& recs, std::size_t n) {
     std::uint64_t done = 0;
     for (std::size_t i = 0, k = 1; i < recs.size() && k < n; ++i) {
         const std::uint64_t m = indexCount(recs[i]), target = total * k / n;
-        if (recs[i].splittable && done + m > target) {
+        if (recs[i].splittable && done < target && done + m > target) {
             const uint32_t before = uint32_t((target - done) / 3 * 3);  // indices of recs[i] before the cut
             if (before > 0 && before < m) {
                 Recorded tail = recs[i];

@@ -116,3 +116,34 @@ TEST(VkSubmissions, OneLargeDrawIsSplit) {
 }
 
 }  // namespace
+
+namespace {
+
+// A pass that cannot be split (an unfilled polygon mode) past two cuts at once, then one that can:
+// the cuts fall between whole passes, never inside a triangle.
+TEST(VkSubmissions, AnUnsplittablePassPastSeveralCuts) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    const core::Scene scene = core::builtinModels()[0].build();
+    const core::Frame whole = core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < whole.draws.size(); ++i)
+        if (whole.draws[i].mesh->vertexCount() > whole.draws[largest].mesh->vertexCount()) largest = i;
+    core::Frame f = whole;
+    core::Draw lines = whole.draws[largest];
+    lines.state.polygonFront = lines.state.polygonBack = core::PolygonMode::Line;
+    core::Draw small = whole.draws[largest];
+    f.draws = {lines, lines, small};
+    for (int n : {3, 4, 5, 7}) {
+        SCOPED_TRACE(std::to_string(n) + " submissions");
+        backend_vk::VkBackend& b = *vk().b;
+        core::Image ref, im;
+        b.setSubmissions(1);
+        ASSERT_TRUE(b.render(f, ref).ok());
+        b.setSubmissions(n);
+        ASSERT_TRUE(b.render(f, im).ok());
+        b.setSubmissions(0);
+        EXPECT_TRUE(core::compare(ref, im, core::Tolerance{}).pass()) << core::compare(ref, im, core::Tolerance{}).summary();
+    }
+}
+
+}  // namespace
