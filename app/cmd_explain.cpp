@@ -262,10 +262,10 @@ void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out)
     out.add("End of frame", "glFinish: llvmpipe rasterises the whole frame's binned triangles, then returns",
             submissions > 1 ? std::to_string(submissions) +
                                   " submissions, each its own render pass (the first clears, the others load), only the last with the fence, "
-                                  "then vkWaitForFences: lavapipe rasterises the first part while it bins the next (a frame of 3000 indices "
-                                  "or more is cut in two)"
-                            : "one submission with the fence, then vkWaitForFences (frames of 3000 indices or more are cut in two, so "
-                              "lavapipe can rasterise the first half while it bins the second)",
+                                  "then vkWaitForFences: lavapipe rasterises the first part while it bins the next (a frame of " +
+                                  std::to_string(backend_vk::kSplitIndices) + " indices or more is cut in two)"
+                            : "one submission with the fence, then vkWaitForFences (frames of " + std::to_string(backend_vk::kSplitIndices) +
+                                  " indices or more are cut in two, so lavapipe can rasterise the first half while it bins the second)",
             "backend_vk/vk_backend.cpp (record, cut), docs/design-notes.md");
     if (!f.projection.empty() || !f.view.empty()) {
         std::string ops;

@@ -183,6 +183,7 @@ struct GlBackend::Impl {
     core::DeviceInfo info;
     GLint maxStack = 32, maxRenderbuffer = 0;
     bool midFrameFlush = false;  // setMidFrameFlush()
+    static constexpr std::size_t kMidFrameFlushVertices = 3000;  // smaller frames are not cut (as backend_vk's kSplitIndices)
     GLuint fbo = 0, colorRb = 0, depthRb = 0;
     int targetW = 0, targetH = 0;
     bool drawn = false;
@@ -560,17 +561,18 @@ struct GlBackend::Impl {
     }
 
     Status draws(const core::Frame& f) {
-        std::size_t total = 0, done = 0;  // vertices, for setMidFrameFlush()
-        bool flushed = !midFrameFlush;
+        // setMidFrameFlush(): vertices of the frame, and of the draws before draw i (0 = no flush due).
+        std::size_t total = 0, done = 0;
         if (midFrameFlush)
             for (const core::Draw& d : f.draws) total += d.mesh ? d.mesh->vertexCount() : 0;
+        if (total < kMidFrameFlushVertices) total = 0;
         for (std::size_t i = 0; i < f.draws.size(); ++i) {
-            if (!flushed && total >= 3000 && done * 2 >= total) {
-                gl.Flush();
-                flushed = true;
-            }
-            if (f.draws[i].mesh) done += f.draws[i].mesh->vertexCount();
             const core::Draw& d = f.draws[i];
+            if (total && done * 2 >= total) {
+                gl.Flush();
+                total = 0;
+            }
+            if (total && d.mesh) done += d.mesh->vertexCount();
             auto label = [&] { return drawLabel(i, d); };  // built only for a message
             if (core::Trace* t = gl.trace()) t->beginNode(d.name);  // the draw's calls, chain pops and pushes included
             if (!d.mesh) return Status::error("backend_gl: " + label() + " has no mesh");

@@ -101,22 +101,19 @@ struct Recorded {
     bool splittable = false;        // filled triangles, each on its own: may be cut between two submissions (see cut())
 };
 
-// A frame is cut into this many submissions when it has at least kSplitIndices indices (see
-// record()); smaller frames go in one.
+// A frame is cut into this many submissions when it has at least kSplitIndices indices
+// (vk_backend.h; see record()); smaller frames go in one.
 constexpr std::size_t kSubmissions = 2;
-constexpr std::uint64_t kSplitIndices = 3000;
 
 std::uint64_t indexCount(const Recorded& r) {
     if (r.list->second.indices.empty()) return 0;
     return r.count != UINT32_MAX ? r.count : r.edges ? r.edges->count : r.list->second.indices.size();
 }
 
-// Cuts `recs` into `n` runs of about equal index counts and returns where each run ends. A
+// Cuts `recs` (`total` indices) into `n` runs of about equal index counts and returns where each run ends. A
 // splittable pass that straddles a cut is split there, at a triangle boundary: the two halves draw
 // the same triangles in the same order. Runs are never empty, so there may be fewer than `n`.
-std::vector<std::size_t> cut(std::vector<Recorded>& recs, std::size_t n) {
-    std::uint64_t total = 0;
-    for (const Recorded& r : recs) total += indexCount(r);
+std::vector<std::size_t> cut(std::vector<Recorded>& recs, std::size_t n, std::uint64_t total) {
     std::vector<std::size_t> ends;
     std::uint64_t done = 0;
     for (std::size_t i = 0, k = 1; i < recs.size() && k < n; ++i) {
@@ -623,7 +620,7 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
     std::uint64_t total = 0;
     for (const Recorded& r : recs) total += indexCount(r);
     const std::size_t wanted = submissions > 0 ? std::size_t(submissions) : total >= kSplitIndices ? kSubmissions : 1;
-    const std::vector<std::size_t> ends = cut(recs, wanted);
+    const std::vector<std::size_t> ends = cut(recs, wanted, total);
     VkClearValue clears[2];
     clears[0].color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
     clears[1].depthStencil = {d24ClearDepth(frame.clearDepth), 0};

@@ -13,6 +13,7 @@
 // Nothing throws; every failure is a Status.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -23,6 +24,10 @@
 #include "core/trace.h"
 
 namespace lockstep::backend_vk {
+
+// With VkOptions::submissions 0, a frame of at least this many indices goes in two submissions
+// (lavapipe rasterises the first while it bins the second; record() in vk_backend.cpp).
+constexpr std::uint64_t kSplitIndices = 3000;
 
 struct VkOptions {
     bool validation = false;  // enable VK_LAYER_KHRONOS_validation + a debug messenger
@@ -55,11 +60,12 @@ public:
     // create what is cached across frames (pipelines, buffers, images) are in phase Setup.
     void setTrace(core::Trace* trace);
 
-    // Validation-layer messages (severity >= warning, or any validation-type message) since creation.
     // How many submissions the next frames are cut into (VkOptions::submissions), and how many the
     // last draw() cut its frame into (see record() in vk_backend.cpp).
     void setSubmissions(int submissions);
     std::size_t lastSubmissionCount() const;
+
+    // Validation-layer messages (severity >= warning, or any validation-type message) since creation.
     std::size_t validationMessageCount() const;
     const std::vector<std::string>& validationMessages() const;
     // Best-practices and performance warnings (with the layer's best-practices checks on:

@@ -35,6 +35,10 @@ Status VkResources::begin(VkCommandBuffer c) {
     const VkCommandBuffer cmds[3] = {frameCmd, readCmd, uploadCmd};
     const VkCommandPool pool = pools_[std::find(cmds, cmds + 3, c) - cmds];
     VK_TRY(vk_->ResetCommandPool(ctx_->device, pool, 0));
+    return beginOnce(c);
+}
+
+Status VkResources::beginOnce(VkCommandBuffer c) {
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_TRY(vk_->BeginCommandBuffer(c, &bi));
@@ -56,10 +60,7 @@ Status VkResources::beginFrameChunk(std::size_t k, VkCommandBuffer& out) {
         frameCmds_.push_back(c);
     }
     out = frameCmds_[k];
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_TRY(vk_->BeginCommandBuffer(out, &bi));
-    return {};
+    return beginOnce(out);
 }
 
 void VkResources::destroy() {

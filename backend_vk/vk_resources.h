@@ -102,6 +102,7 @@ private:
     // (a new block when none fits).
     core::Status carve(uint32_t type, bool images, VkDeviceSize size, VkDeviceSize align, Range& r, const char* what);
     void release(const Range& r);
+    core::Status beginOnce(VkCommandBuffer c);  // vkBeginCommandBuffer for one submission
 
     std::vector<Block> blocks_;
     Vk* vk_ = nullptr;
