@@ -641,7 +641,13 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
         vk.CmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
         vk.CmdSetViewport(cmd, 0, 1, &viewport);  // positive height: memory row 0 = GL window row 0
         vk.CmdSetScissor(cmd, 0, 1, &scissor);
+        // What this command buffer has bound: a bind is recorded only when it changes (the
+        // pipelines share one layout, so a new pipeline keeps the sets and the vertex buffers).
+        // Set 0 is bound with every draw, for its dynamic offset (the draw's FFUniforms).
         VkPipeline bound = VK_NULL_HANDLE;
+        VkDescriptorSet boundTextures = VK_NULL_HANDLE;
+        const void* boundGeometry = nullptr;  // the MeshGpu or EdgeFlagGeometry whose buffers are bound
+        const Buffer* boundIndices = nullptr;
         for (; next < ends[k]; ++next) {
             const Recorded& r = recs[next];
             const core::Draw& d = frame.draws[r.draw];
@@ -656,17 +662,26 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
                 // the same depth-format rule), slope = factor.
                 vk.CmdSetDepthBias(cmd, r.biasUnits, 0.0f, r.biasFactor);
             const VkDescriptorSet sets[2] = {descriptorSet, r.textureSet};
-            vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.layout, 0, 2, sets, 1, &r.offset);
+            const uint32_t setCount = r.textureSet != boundTextures ? 2 : 1;
+            vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.layout, 0, setCount, sets, 1, &r.offset);
+            boundTextures = r.textureSet;
             const VkDeviceSize offs[6] = {0, 0, 0, 0, 0, 0};
-            if (r.edges) {
-                const VkBuffer vbs[6] = {r.edges->positions.buffer, r.edges->normals.buffer, r.edges->colors.buffer, r.edges->texcoords.buffer,
-                                         r.edges->corners.buffer, r.edges->internal.buffer};
-                vk.CmdBindVertexBuffers(cmd, 0, 6, vbs, offs);
-                vk.CmdBindIndexBuffer(cmd, r.edges->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-            } else {
-                const VkBuffer vbs[4] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer, r.mesh->texcoords.buffer};
-                vk.CmdBindVertexBuffers(cmd, 0, 4, vbs, offs);
-                vk.CmdBindIndexBuffer(cmd, r.list->first.buffer, 0, VK_INDEX_TYPE_UINT32);
+            const Buffer& indices = r.edges ? r.edges->indices : r.list->first;
+            const void* geometry = r.edges ? static_cast<const void*>(r.edges) : static_cast<const void*>(r.mesh);
+            if (geometry != boundGeometry) {
+                if (r.edges) {
+                    const VkBuffer vbs[6] = {r.edges->positions.buffer, r.edges->normals.buffer, r.edges->colors.buffer,
+                                             r.edges->texcoords.buffer, r.edges->corners.buffer, r.edges->internal.buffer};
+                    vk.CmdBindVertexBuffers(cmd, 0, 6, vbs, offs);
+                } else {
+                    const VkBuffer vbs[4] = {r.mesh->positions.buffer, r.mesh->normals.buffer, r.mesh->colors.buffer, r.mesh->texcoords.buffer};
+                    vk.CmdBindVertexBuffers(cmd, 0, 4, vbs, offs);
+                }
+                boundGeometry = geometry;
+            }
+            if (&indices != boundIndices) {
+                vk.CmdBindIndexBuffer(cmd, indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+                boundIndices = &indices;
             }
             if (r.wideViewport) vk.CmdSetViewport(cmd, 0, 1, &r.viewport);  // wide points and lines: GL does not cut them at its viewport
             vk.CmdDrawIndexed(cmd, uint32_t(indexCount(r)), 1, r.first, 0, 0);

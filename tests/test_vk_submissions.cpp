@@ -147,3 +147,57 @@ TEST(VkSubmissions, AnUnsplittablePassPastSeveralCuts) {
 }
 
 }  // namespace
+
+namespace {
+
+std::shared_ptr<const core::Texture> solid(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    core::Texture t;
+    t.name = "solid";
+    t.width = t.height = 2;
+    for (int i = 0; i < 4; ++i) t.rgba.insert(t.rgba.end(), {r, g, b, 255});
+    return core::finishTexture(std::move(t));
+}
+
+// backend_vk binds set 1 (the texture) only when it changes, and every command buffer of a cut
+// frame starts with nothing bound: the same draw textured A, untextured, A again, then B, with
+// depth testing off, must leave exactly the picture of the last draw alone, in one submission and
+// cut in 2 to 7 (the large draw straddles the cuts). A stale texture set would show A or none.
+TEST(VkSubmissions, TextureSetsRebindWhenTheyChangeAndInEverySubmission) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    const core::Scene scene = core::builtinModels()[0].build();
+    const core::Frame whole = core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < whole.draws.size(); ++i)
+        if (whole.draws[i].mesh->vertexCount() > whole.draws[largest].mesh->vertexCount()) largest = i;
+    core::Draw d = whole.draws[largest];
+    d.state.depthTest = false;
+    d.texEnv = core::TexEnv::Replace;
+    const auto a = solid(250, 20, 20), b = solid(20, 20, 250);
+    core::Draw da = d, none = d, db = d;
+    da.texture = a;
+    none.texture = nullptr;
+    db.texture = b;
+    for (const auto& order : {std::vector<core::Draw>{da, none, da, db}, std::vector<core::Draw>{db, da, none}}) {
+        core::Frame f = whole, last = whole;
+        f.draws = order;
+        last.draws = {order.back()};
+        backend_vk::VkBackend& vb = *vk().b;
+        core::Image want;
+        vb.setSubmissions(1);
+        ASSERT_TRUE(vb.render(last, want).ok());
+        for (int n : {1, 2, 3, 7}) {
+            SCOPED_TRACE(std::to_string(n) + " submissions, " + std::to_string(order.size()) + " draws");
+            core::Image im;
+            const std::size_t before = vb.validationMessageCount();
+            vb.setSubmissions(n);
+            ASSERT_TRUE(vb.render(f, im).ok());
+            EXPECT_EQ(vb.validationMessageCount(), before) << (vb.validationMessages().empty() ? "" : vb.validationMessages().back());
+            EXPECT_GE(vb.lastSubmissionCount(), std::size_t(n > 1 ? 2 : 1));
+            const core::Comparison c = core::compare(want, im, core::Tolerance{});
+            EXPECT_TRUE(c.pass()) << c.summary();
+        }
+        vb.setSubmissions(0);
+    }
+}
+
+}  // namespace
