@@ -69,6 +69,41 @@ def profile(path, draws, freq):
     return out
 
 
+def why(results, a):
+    """Per model, where VK's CPU time per frame differs from GL's, and what keeps it above 0.8x zink."""
+    fs = "fragment shader (JIT)"
+    rows = [(m, r) for m, r in results.items() if all(c in r for c in (a.gl, "vk", a.zink))]
+    if not rows:
+        return
+    print()
+    print("Per model, **what makes the difference** (CPU ms per frame). Against GL: VK minus GL in the fragment JIT group "
+          "(the same machine code on both, scripts/fs-asm-compare.sh), in the rest of the shared raster work, in the clears "
+          "and in what only each stack runs. Against zink: the room 0.8x of zink's frame leaves beside VK's raster work "
+          "and clears, and VK's own costs, which must fit in it; Lockstep's share of those is its own group.")
+    print()
+    print("| model | VK − GL | fragment JIT | rest of raster | clears | own | 0.8 × zink − VK raster − clears | VK own | of which Lockstep | 0.8x zink, in CPU time |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |")
+    for m, r in rows:
+        gl, vk, zk = r[a.gl], r["vk"], r[a.zink]
+        d_fs = vk["groups"].get(fs, 0) - gl["groups"].get(fs, 0)
+        d_raster = vk["raster"] - gl["raster"] - d_fs
+        room = 0.8 * zk["total"] - vk["raster"] - vk["clears"]
+        print(f"| {m} | {vk['total'] - gl['total']:+.2f} | {d_fs:+.2f} | {d_raster:+.2f} | {vk['clears'] - gl['clears']:+.2f} | "
+              f"{vk['own'] - gl['own']:+.2f} | {room:+.2f} | {vk['own']:.2f} | {vk['groups'].get('Lockstep', 0):.2f} | "
+              f"{verdict(room, vk['own'], vk['groups'].get('Lockstep', 0))} |")
+
+
+def verdict(room, own, lockstep):
+    if room < 0:
+        return "out of reach: VK's raster work and clears alone are above it"
+    if own <= room:
+        return "met"
+    if own - lockstep <= room:
+        return f"within Lockstep's own {lockstep:.2f} ms: {own - room:.2f} ms over"
+    return f"not by Lockstep's code alone: the rest of VK's own costs (kernel, libc, lavapipe, other libraries: {own - lockstep:.2f} ms) is above the room"
+
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--draws", type=int, required=True, help="profiled draw() calls per configuration (the timed repetitions)")
@@ -162,6 +197,7 @@ def main():
                     if r["vk"]["groups"].get(g, 0) > 0 and r[a.gl]["groups"].get(g, 0) > 0]
             gm = f"{math.exp(sum(logs) / len(logs)):.2f}x" if logs else "–"
             print(f"| {g} | " + " | ".join(f"{m:.3f}" for m in mean) + f" | {gm} |")
+        why(results, a)
     if a.json:
         tmp = a.json + ".tmp"
         with open(tmp, "w") as f:
