@@ -159,7 +159,8 @@ struct VkBackend::Impl {
     bool haveFrame = false;
 
     VkDescriptorPool descriptorPool = VK_NULL_HANDLE;  // the one set-0 descriptor set
-    VkDescriptorSet descriptorSet = VK_NULL_HANDLE;
+    VkDescriptorSet descriptorSet = VK_NULL_HANDLE;  // set 0: FFUniforms for the vertex stage
+    VkDescriptorSet fragmentSet = VK_NULL_HANDLE;    // set 2: the fragment stage's 32 bytes of them
     Buffer uniforms;  // per-draw FFUniforms at aligned offsets
     VkDeviceSize uniformStride = 0;
 
@@ -201,18 +202,23 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     LOCKSTEP_TRY(res.create(vk, ctx));
     LOCKSTEP_TRY(pipes.create(vk, ctx, opt.textbookShader ? shaders::ShaderKind::Textbook : shaders::ShaderKind::Exact));
     submissions = opt.submissions;
-    // The set-0 descriptor: one dynamic uniform buffer, written when the buffer is (re)created.
-    VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1};
+    // The set-0 and set-2 descriptors: a dynamic uniform buffer each (all of a draw's constants for
+    // the vertex stage, the fragment stage's 32 bytes), written when the buffer is (re)created.
+    VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2};
     VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    dpi.maxSets = 1;
+    dpi.maxSets = 2;
     dpi.poolSizeCount = 1;
     dpi.pPoolSizes = &ps;
     VK_TRY(vk.CreateDescriptorPool(ctx.device, &dpi, nullptr, &descriptorPool));
+    const VkDescriptorSetLayout layouts[2] = {pipes.setLayout, pipes.fragmentSetLayout};
+    VkDescriptorSet sets[2] = {};
     VkDescriptorSetAllocateInfo dsa{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     dsa.descriptorPool = descriptorPool;
-    dsa.descriptorSetCount = 1;
-    dsa.pSetLayouts = &pipes.setLayout;
-    VK_TRY(vk.AllocateDescriptorSets(ctx.device, &dsa, &descriptorSet));
+    dsa.descriptorSetCount = 2;
+    dsa.pSetLayouts = layouts;
+    VK_TRY(vk.AllocateDescriptorSets(ctx.device, &dsa, sets));
+    descriptorSet = sets[0];
+    fragmentSet = sets[1];
     const VkDeviceSize align = std::max<VkDeviceSize>(ctx.props.limits.minUniformBufferOffsetAlignment, 16);
     uniformStride = (sizeof(core::FFUniforms) + align - 1) / align * align;
     if (const char* env = std::getenv("LOCKSTEP_VK_POSITION_FORM")) positionForm = std::atoi(env);  // experiments only
@@ -322,14 +328,19 @@ Status VkBackend::Impl::ensureUniforms(std::size_t draws) {
     if (uniforms.size >= need) return {};
     vk.DeviceWaitIdle(ctx.device);
     LOCKSTEP_TRY(res.createBuffer(std::max(need, uniforms.size * 2), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, uniforms, "uniforms"));
-    VkDescriptorBufferInfo dbi{uniforms.buffer, 0, sizeof(core::FFUniforms)};
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = descriptorSet;
-    w.dstBinding = 0;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
-    w.pBufferInfo = &dbi;
-    vk.UpdateDescriptorSets(ctx.device, 1, &w, 0, nullptr);
+    // Set 2 starts at flags: all the fragment stage reads (core::kFFFragmentOffset; ff_common.glsl).
+    const VkDescriptorBufferInfo dbi[2] = {{uniforms.buffer, 0, sizeof(core::FFUniforms)},
+                                           {uniforms.buffer, core::kFFFragmentOffset, core::kFFFragmentSize}};
+    VkWriteDescriptorSet w[2]{};
+    for (uint32_t i = 0; i < 2; ++i) {
+        w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        w[i].dstSet = i == 0 ? descriptorSet : fragmentSet;
+        w[i].dstBinding = 0;
+        w[i].descriptorCount = 1;
+        w[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+        w[i].pBufferInfo = &dbi[i];
+    }
+    vk.UpdateDescriptorSets(ctx.device, 2, w, 0, nullptr);
     return {};
 }
 
@@ -643,9 +654,14 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
         vk.CmdSetScissor(cmd, 0, 1, &scissor);
         // What this command buffer has bound: a bind is recorded only when it changes (the
         // pipelines share one layout, so a new pipeline keeps the sets and the vertex buffers).
-        // Set 0 is bound with every draw, for its dynamic offset (the draw's FFUniforms).
+        // Set 0 is bound with every draw, for its dynamic offset (the draw's FFUniforms); set 2
+        // only when the fragment stage's 32 bytes differ from those bound. That matters to
+        // llvmpipe (Mesa 22.3): any new fragment constant buffer makes it store its whole
+        // fragment state again (lp_setup.c try_update_scene_state: 33 KB, compared and copied
+        // into the scene), even when the bytes are the same.
         VkPipeline bound = VK_NULL_HANDLE;
         VkDescriptorSet boundTextures = VK_NULL_HANDLE;
+        const char* boundFragment = nullptr;  // the fragment constants set 2 points at
         const void* boundGeometry = nullptr;  // the MeshGpu or EdgeFlagGeometry whose buffers are bound
         const Buffer* boundIndices = nullptr;
         for (; next < ends[k]; ++next) {
@@ -662,9 +678,14 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
                 // the same depth-format rule), slope = factor.
                 vk.CmdSetDepthBias(cmd, r.biasUnits, 0.0f, r.biasFactor);
             const VkDescriptorSet sets[2] = {descriptorSet, r.textureSet};
-            const uint32_t setCount = r.textureSet != boundTextures ? 2 : 1;
-            vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.layout, 0, setCount, sets, 1, &r.offset);
+            vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.layout, 0, r.textureSet != boundTextures ? 2 : 1, sets, 1,
+                                     &r.offset);
             boundTextures = r.textureSet;
+            const char* fragment = static_cast<const char*>(uniforms.mapped) + r.offset + core::kFFFragmentOffset;
+            if (!boundFragment || std::memcmp(fragment, boundFragment, core::kFFFragmentSize) != 0) {
+                vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.layout, 2, 1, &fragmentSet, 1, &r.offset);
+                boundFragment = fragment;
+            }
             const VkDeviceSize offs[6] = {0, 0, 0, 0, 0, 0};
             const Buffer& indices = r.edges ? r.edges->indices : r.list->first;
             const void* geometry = r.edges ? static_cast<const void*>(r.edges) : static_cast<const void*>(r.mesh);

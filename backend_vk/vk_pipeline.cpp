@@ -243,8 +243,11 @@ Status VkPipelines::createRenderPass(bool clear, VkImageLayout colorIn, VkImageL
     return {};
 }
 
-// Set 0: one dynamic uniform buffer (FFUniforms per draw); set 1: the texture (a combined image
-// sampler per texture and sampler).
+// Set 0: the per-draw FFUniforms for the vertex (and geometry) stage, a dynamic uniform buffer;
+// set 1: the texture (a combined image sampler per texture and sampler); set 2: the 32 bytes of
+// the same FFUniforms the fragment stage reads (flags, color), a dynamic uniform buffer too. The
+// fragment stage's constants have a set of their own so that a draw whose fragment constants are
+// those of the draw before binds nothing for the fragment stage (see record()).
 Status VkPipelines::createLayouts() {
     Vk& vk = *vk_;
     const VkDevice device = ctx_->device;
@@ -252,11 +255,13 @@ Status VkPipelines::createLayouts() {
     bind.binding = 0;
     bind.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
     bind.descriptorCount = 1;
-    bind.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | (ctx_->limits.clipPointsShader ? VK_SHADER_STAGE_GEOMETRY_BIT : 0);
+    bind.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | (ctx_->limits.clipPointsShader ? VK_SHADER_STAGE_GEOMETRY_BIT : 0);
     VkDescriptorSetLayoutCreateInfo dsl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     dsl.bindingCount = 1;
     dsl.pBindings = &bind;
     VK_TRY(vk.CreateDescriptorSetLayout(device, &dsl, nullptr, &setLayout));
+    bind.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+    VK_TRY(vk.CreateDescriptorSetLayout(device, &dsl, nullptr, &fragmentSetLayout));
     VkDescriptorSetLayoutBinding texBind{};
     texBind.binding = 0;
     texBind.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -264,9 +269,9 @@ Status VkPipelines::createLayouts() {
     texBind.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
     dsl.pBindings = &texBind;
     VK_TRY(vk.CreateDescriptorSetLayout(device, &dsl, nullptr, &textureSetLayout));
-    const VkDescriptorSetLayout setLayouts[2] = {setLayout, textureSetLayout};
+    const VkDescriptorSetLayout setLayouts[3] = {setLayout, textureSetLayout, fragmentSetLayout};
     VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    pli.setLayoutCount = 2;
+    pli.setLayoutCount = 3;
     pli.pSetLayouts = setLayouts;
     VK_TRY(vk.CreatePipelineLayout(device, &pli, nullptr, &layout));
     return {};
@@ -314,13 +319,14 @@ void VkPipelines::destroy() {
     for (VkShaderModule& m : geomClipLines_) if (m) { vk.DestroyShaderModule(device, m, nullptr); m = VK_NULL_HANDLE; }
     for (VkShaderModule& m : fragPersp_) if (m) { vk.DestroyShaderModule(device, m, nullptr); m = VK_NULL_HANDLE; }
     if (layout) vk.DestroyPipelineLayout(device, layout, nullptr);
+    if (fragmentSetLayout) vk.DestroyDescriptorSetLayout(device, fragmentSetLayout, nullptr);
     if (textureSetLayout) vk.DestroyDescriptorSetLayout(device, textureSetLayout, nullptr);
     if (setLayout) vk.DestroyDescriptorSetLayout(device, setLayout, nullptr);
     for (VkRenderPass* rp : {&renderPass, &renderPassFirst, &renderPassMiddle, &renderPassLast}) {
         if (*rp) vk.DestroyRenderPass(device, *rp, nullptr);
         *rp = VK_NULL_HANDLE;
     }
-    layout = VK_NULL_HANDLE; textureSetLayout = setLayout = VK_NULL_HANDLE;
+    layout = VK_NULL_HANDLE; fragmentSetLayout = textureSetLayout = setLayout = VK_NULL_HANDLE;
 }
 
 Status VkPipelines::get(const PipelineKey& key, VkPipeline& out) {

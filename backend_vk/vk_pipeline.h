@@ -52,6 +52,7 @@ public:
     VkRenderPass renderPassFirst = VK_NULL_HANDLE, renderPassMiddle = VK_NULL_HANDLE, renderPassLast = VK_NULL_HANDLE;  // in several
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;         // set 0: the per-draw FFUniforms (dynamic offset)
     VkDescriptorSetLayout textureSetLayout = VK_NULL_HANDLE;  // set 1: the combined image sampler
+    VkDescriptorSetLayout fragmentSetLayout = VK_NULL_HANDLE; // set 2: the fragment stage's part of FFUniforms (dynamic offset)
     VkPipelineLayout layout = VK_NULL_HANDLE;
 
     // `kind`: the vertex stage, ff.vert (exact) or ff_textbook.vert.

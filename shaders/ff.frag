@@ -4,6 +4,7 @@
 // Mesa's fixed-function fragment program (ff_fragment_shader.cpp, as its NIR reaches llvmpipe),
 // then llvmpipe's 8-bit alpha test. Like the vertex stage, the state is specialised.
 #extension GL_GOOGLE_include_directive : require
+#define FF_FRAGMENT_BLOCK 1  // set 2: flags and color only (ff_common.glsl)
 #include "ff_common.glsl"
 
 // The interface is chosen at build time (shaders/CMakeLists.txt compiles 16 variants of each

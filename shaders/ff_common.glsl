@@ -8,9 +8,20 @@ struct FFLight {
     FF_LIGHT_MEMBERS(FF_V, FF_A)
 };
 
+#ifdef FF_FRAGMENT_BLOCK
+// The fragment stage reads only flags (its alpha test) and color, two neighbouring members of the
+// same per-draw constants: set 2 gives them to it alone (core::kFFFragmentOffset, 32 bytes), and
+// backend_vk binds it again only when they change (docs/design-notes.md, "The fragment stage's
+// constants in a set of their own").
+layout(std140, set = 2, binding = 0) uniform FFFragmentBlock {
+    ivec4 flags;
+    vec4 color;
+} u;
+#else
 layout(std140, set = 0, binding = 0) uniform FFBlock {
     FF_BLOCK_MEMBERS(FF_V, FF_A)
 } u;
+#endif
 
 const int kLighting = FF_FLAG_LIGHTING, kTwoSide = FF_FLAG_TWO_SIDE, kLocalViewer = FF_FLAG_LOCAL_VIEWER,
           kNormalize = FF_FLAG_NORMALIZE, kRescale = FF_FLAG_RESCALE, kEyeSpace = FF_FLAG_EYE_SPACE,

@@ -9,6 +9,7 @@
 // The struct is laid out for std140 (only vec4 / mat4 / ivec4 members) and is uploaded as is.
 // No GL, Vulkan or window headers here.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -61,6 +62,11 @@ struct FFUniforms {
 #undef LOCKSTEP_FF_A
 static_assert(sizeof(FFLight) == 11 * 16, "FFLight must have std140's layout (vec4s only)");
 static_assert(sizeof(FFUniforms) == (3 * 4 + 3 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 1) * 16 + kFFMaxLights * sizeof(FFLight), "FFUniforms must have std140's layout");
+// The part of FFUniforms the fragment stage reads (ff_common.glsl's FFFragmentBlock): flags, then
+// color, from this offset.
+constexpr std::size_t kFFFragmentOffset = offsetof(FFUniforms, flags), kFFFragmentSize = 32;
+static_assert(offsetof(FFUniforms, color) == kFFFragmentOffset + 16 && kFFFragmentOffset % 16 == 0,
+              "the fragment stage's block is flags then color, 16-byte aligned");
 
 // Computes every constant for one draw of `frame`, using core::drawMatrices and core::eyeLight.
 FFUniforms ffUniforms(const Frame& frame, const Draw& draw);
