@@ -201,3 +201,55 @@ TEST(VkSubmissions, TextureSetsRebindWhenTheyChangeAndInEverySubmission) {
 }
 
 }  // namespace
+
+namespace {
+
+// Set 2 (the fragment stage's flags and colour) is bound again only when those bytes change, and
+// in every command buffer: two draws of one mesh, depth testing off, alpha 0.5, the first passing
+// its alpha test (GL_GREATER 0.25), the second, in another colour, failing its own (GL_GREATER
+// 0.75), must leave the picture of the first alone, in either order and cut in 1 to 7. A stale
+// reference would let the second draw through, or stop the first.
+TEST(VkSubmissions, FragmentConstantsRebindWhenTheyChange) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    const core::Scene scene = core::builtinModels()[0].build();
+    const core::Frame whole = core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < whole.draws.size(); ++i)
+        if (whole.draws[i].mesh->vertexCount() > whole.draws[largest].mesh->vertexCount()) largest = i;
+    core::Draw d = whole.draws[largest];
+    d.state.depthTest = false;
+    d.state.alphaTest = true;
+    d.state.alphaFunc = core::CompareFunc::Greater;
+    d.front.diffuse.a = d.back.diffuse.a = 0.5f;
+    core::Draw pass = d, fail = d;
+    pass.state.alphaRef = 0.25f;
+    pass.front.emission = pass.back.emission = {0.9f, 0.1f, 0.1f, 1.0f};
+    fail.state.alphaRef = 0.75f;
+    fail.front.emission = fail.back.emission = {0.1f, 0.1f, 0.9f, 1.0f};
+    backend_vk::VkBackend& vb = *vk().b;
+    core::Frame alone = whole;
+    alone.draws = {pass};
+    core::Image want, blank;
+    vb.setSubmissions(1);
+    ASSERT_TRUE(vb.render(alone, want).ok());
+    alone.draws = {};
+    ASSERT_TRUE(vb.render(alone, blank).ok());
+    ASSERT_FALSE(core::compare(blank, want, core::Tolerance{}).pass()) << "the passing draw left nothing";
+    for (const auto& order : {std::vector<core::Draw>{pass, fail}, std::vector<core::Draw>{fail, pass}, std::vector<core::Draw>{pass, fail, pass, fail}}) {
+        core::Frame f = whole;
+        f.draws = order;
+        for (int n : {1, 2, 3, 7}) {
+            SCOPED_TRACE(std::to_string(n) + " submissions, " + std::to_string(order.size()) + " draws");
+            core::Image im;
+            const std::size_t before = vb.validationMessageCount();
+            vb.setSubmissions(n);
+            ASSERT_TRUE(vb.render(f, im).ok());
+            EXPECT_EQ(vb.validationMessageCount(), before) << (vb.validationMessages().empty() ? "" : vb.validationMessages().back());
+            const core::Comparison c = core::compare(want, im, core::Tolerance{});
+            EXPECT_TRUE(c.pass()) << c.summary();
+        }
+    }
+    vb.setSubmissions(0);
+}
+
+}  // namespace
