@@ -158,7 +158,7 @@ struct VkBackend::Impl {
     Buffer colorReadback, depthReadback;
     bool haveFrame = false;
 
-    VkDescriptorPool descriptorPool = VK_NULL_HANDLE;  // the one set-0 descriptor set
+    VkDescriptorPool descriptorPool = VK_NULL_HANDLE;  // the set-0 and set-2 descriptor sets
     VkDescriptorSet descriptorSet = VK_NULL_HANDLE;  // set 0: FFUniforms for the vertex stage
     VkDescriptorSet fragmentSet = VK_NULL_HANDLE;    // set 2: the fragment stage's 32 bytes of them
     Buffer uniforms;  // per-draw FFUniforms at aligned offsets
