@@ -259,6 +259,14 @@ void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out)
     out.add("Clear", "glClearColor" + vec(f.clearColor) + ", glClearDepth(" + num(f.clearDepth) + "), glClear(COLOR | DEPTH)",
             "the render pass clears: VkRenderPassBeginInfo.pClearValues (colour as floats, depth as the D24 value GL's clear stores)",
             "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record)");
+    if (f.draws.size() > 1)
+        out.add("Between draws", "each draw sets its own state (glMaterialfv, the matrix stack, glEnable / glDisable, glColor4f); "
+                                 "Mesa works out what changed",
+                "vkCmdBindDescriptorSets for set 0 on every draw, its dynamic offset the draw's constants for the vertex stage; set 2 "
+                "(the fragment stage's 32 bytes: alpha reference, current colour), set 1 (the texture), the pipeline and the vertex and "
+                "index buffers only when they change. llvmpipe stores its 33 KB fragment state again whenever a fragment constant "
+                "buffer is set, even to the same bytes",
+                "backend_vk/vk_backend.cpp (record), docs/design-notes.md");
     out.add("End of frame", "glFinish: llvmpipe rasterises the whole frame's binned triangles, then returns",
             submissions > 1 ? std::to_string(submissions) +
                                   " submissions, each its own render pass (the first clears, the others load), only the last with the fence, "
@@ -494,8 +502,9 @@ void drawFeatures(const core::Frame& f, const core::Draw& d, const core::ff::Dev
                     "shaders/ff.vert", who);
     } else {
         out.add("Unlit colour", m.colors.empty() ? "glDisable(GL_LIGHTING), glColor4f" + vec(st.color) : "glDisable(GL_LIGHTING), per-vertex glColor4f",
-                m.colors.empty() ? "ff.frag reads the current colour from the uniform block (spec constant 30 kCurrentColor), as Mesa's "
-                                   "fragment program does, not an interpolated varying"
+                m.colors.empty() ? "the current colour is a uniform, as in Mesa's fragment program, not an interpolated varying "
+                                   "(spec constant 30 kCurrentColor): ff.vert hands it to ff.frag as one flat input (ff_frag_current); "
+                                   "the passes drawn through the geometry stage or the wide-points viewport read it from the fragment stage's own uniform block (set 2)"
                                  : "ff.vert passes the vertex colour (spec constant 18 kVertColor), clamped to [0, 1]",
                 "shaders/ff.vert, shaders/ff.frag", who);
     }
