@@ -11,6 +11,7 @@
 # MESA_DEFINE_DEBUG=1 scripts/build-mesa-symbols.sh PREFIX (as scripts/fs-variant-keys.sh).
 # Usage: scripts/fs-asm-compare.sh PREFIX [MODEL] [BUILD]   (default dump-truck, build)
 # Exit status: 0 when both are the same, 1 when either differs, 2 on a usage or set-up error.
+# FS_ASM_TMP=DIR keeps the dumps and the split variants there instead of a temporary folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 prefix=$(realpath "${1:?usage: scripts/fs-asm-compare.sh MESA_PREFIX [MODEL] [BUILD]}")

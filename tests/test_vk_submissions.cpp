@@ -63,6 +63,38 @@ std::size_t expectSame(const core::Frame& f) {
     return automatic;
 }
 
+// The first model at 0.4 of its loop, and the index of its draw with the most vertices: the
+// frames the tests below build on.
+core::Frame firstModelFrame() {
+    const core::Scene scene = core::builtinModels()[0].build();
+    return core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
+}
+
+std::size_t largestDraw(const core::Frame& f) {
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < f.draws.size(); ++i)
+        if (f.draws[i].mesh->vertexCount() > f.draws[largest].mesh->vertexCount()) largest = i;
+    return largest;
+}
+
+// Renders `f` in 1, 2, 3 and 7 submissions (at least two when cut), under validation; each image
+// must equal `want`.
+void expectCutsRenderAs(const core::Frame& f, const core::Image& want) {
+    backend_vk::VkBackend& vb = *vk().b;
+    for (int n : {1, 2, 3, 7}) {
+        SCOPED_TRACE(std::to_string(n) + " submissions, " + std::to_string(f.draws.size()) + " draws");
+        core::Image im;
+        const std::size_t before = vb.validationMessageCount();
+        vb.setSubmissions(n);
+        ASSERT_TRUE(vb.render(f, im).ok());
+        EXPECT_EQ(vb.validationMessageCount(), before) << (vb.validationMessages().empty() ? "" : vb.validationMessages().back());
+        EXPECT_GE(vb.lastSubmissionCount(), std::size_t(n > 1 ? 2 : 1));
+        const core::Comparison c = core::compare(want, im, core::Tolerance{});
+        EXPECT_TRUE(c.pass()) << c.summary();
+    }
+    vb.setSubmissions(0);
+}
+
 TEST(VkSubmissions, EveryModelAtRandomTimesAndControls) {
     ASSERT_TRUE(vk().status.ok()) << vk().status.message();
     std::mt19937_64 rng(20261225);
@@ -101,13 +133,9 @@ TEST(VkSubmissions, GeneratedFrames) {
 // A single triangle list is split between two of its triangles: two submissions, not one.
 TEST(VkSubmissions, OneLargeDrawIsSplit) {
     ASSERT_TRUE(vk().status.ok()) << vk().status.message();
-    const core::Scene scene = core::builtinModels()[0].build();
-    core::Frame f = core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
+    core::Frame f = firstModelFrame();
     ASSERT_FALSE(f.draws.empty());
-    std::size_t largest = 0;
-    for (std::size_t i = 0; i < f.draws.size(); ++i)
-        if (f.draws[i].mesh->vertexCount() > f.draws[largest].mesh->vertexCount()) largest = i;
-    f.draws = {f.draws[largest]};
+    f.draws = {f.draws[largestDraw(f)]};
     expectSame(f);
     vk().b->setSubmissions(7);
     core::Image im;
@@ -115,19 +143,13 @@ TEST(VkSubmissions, OneLargeDrawIsSplit) {
     EXPECT_EQ(vk().b->lastSubmissionCount(), 7u) << "a draw of " << f.draws[0].mesh->vertexCount() << " vertices was not split";
 }
 
-}  // namespace
-
-namespace {
 
 // A pass that cannot be split (an unfilled polygon mode) past two cuts at once, then one that can:
 // the cuts fall between whole passes, never inside a triangle.
 TEST(VkSubmissions, AnUnsplittablePassPastSeveralCuts) {
     ASSERT_TRUE(vk().status.ok()) << vk().status.message();
-    const core::Scene scene = core::builtinModels()[0].build();
-    const core::Frame whole = core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
-    std::size_t largest = 0;
-    for (std::size_t i = 0; i < whole.draws.size(); ++i)
-        if (whole.draws[i].mesh->vertexCount() > whole.draws[largest].mesh->vertexCount()) largest = i;
+    const core::Frame whole = firstModelFrame();
+    const std::size_t largest = largestDraw(whole);
     core::Frame f = whole;
     core::Draw lines = whole.draws[largest];
     lines.state.polygonFront = lines.state.polygonBack = core::PolygonMode::Line;
@@ -146,9 +168,6 @@ TEST(VkSubmissions, AnUnsplittablePassPastSeveralCuts) {
     }
 }
 
-}  // namespace
-
-namespace {
 
 std::shared_ptr<const core::Texture> solid(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     core::Texture t;
@@ -164,12 +183,8 @@ std::shared_ptr<const core::Texture> solid(std::uint8_t r, std::uint8_t g, std::
 // cut in 2 to 7 (the large draw straddles the cuts). A stale texture set would show A or none.
 TEST(VkSubmissions, TextureSetsRebindWhenTheyChangeAndInEverySubmission) {
     ASSERT_TRUE(vk().status.ok()) << vk().status.message();
-    const core::Scene scene = core::builtinModels()[0].build();
-    const core::Frame whole = core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
-    std::size_t largest = 0;
-    for (std::size_t i = 0; i < whole.draws.size(); ++i)
-        if (whole.draws[i].mesh->vertexCount() > whole.draws[largest].mesh->vertexCount()) largest = i;
-    core::Draw d = whole.draws[largest];
+    const core::Frame whole = firstModelFrame();
+    core::Draw d = whole.draws[largestDraw(whole)];
     d.state.depthTest = false;
     d.texEnv = core::TexEnv::Replace;
     const auto a = solid(250, 20, 20), b = solid(20, 20, 250);
@@ -181,28 +196,13 @@ TEST(VkSubmissions, TextureSetsRebindWhenTheyChangeAndInEverySubmission) {
         core::Frame f = whole, last = whole;
         f.draws = order;
         last.draws = {order.back()};
-        backend_vk::VkBackend& vb = *vk().b;
         core::Image want;
-        vb.setSubmissions(1);
-        ASSERT_TRUE(vb.render(last, want).ok());
-        for (int n : {1, 2, 3, 7}) {
-            SCOPED_TRACE(std::to_string(n) + " submissions, " + std::to_string(order.size()) + " draws");
-            core::Image im;
-            const std::size_t before = vb.validationMessageCount();
-            vb.setSubmissions(n);
-            ASSERT_TRUE(vb.render(f, im).ok());
-            EXPECT_EQ(vb.validationMessageCount(), before) << (vb.validationMessages().empty() ? "" : vb.validationMessages().back());
-            EXPECT_GE(vb.lastSubmissionCount(), std::size_t(n > 1 ? 2 : 1));
-            const core::Comparison c = core::compare(want, im, core::Tolerance{});
-            EXPECT_TRUE(c.pass()) << c.summary();
-        }
-        vb.setSubmissions(0);
+        vk().b->setSubmissions(1);
+        ASSERT_TRUE(vk().b->render(last, want).ok());
+        expectCutsRenderAs(f, want);
     }
 }
 
-}  // namespace
-
-namespace {
 
 // Set 2 (the fragment stage's flags and colour) is bound again only when those bytes change, and
 // in every command buffer: two draws of one mesh, depth testing off, alpha 0.5, the first passing
@@ -211,12 +211,8 @@ namespace {
 // reference would let the second draw through, or stop the first.
 TEST(VkSubmissions, FragmentConstantsRebindWhenTheyChange) {
     ASSERT_TRUE(vk().status.ok()) << vk().status.message();
-    const core::Scene scene = core::builtinModels()[0].build();
-    const core::Frame whole = core::evaluate(scene, 0.4 * scene.duration, {}, kSize, kSize);
-    std::size_t largest = 0;
-    for (std::size_t i = 0; i < whole.draws.size(); ++i)
-        if (whole.draws[i].mesh->vertexCount() > whole.draws[largest].mesh->vertexCount()) largest = i;
-    core::Draw d = whole.draws[largest];
+    const core::Frame whole = firstModelFrame();
+    core::Draw d = whole.draws[largestDraw(whole)];
     d.state.depthTest = false;
     d.state.alphaTest = true;
     d.state.alphaFunc = core::CompareFunc::Greater;
@@ -238,18 +234,8 @@ TEST(VkSubmissions, FragmentConstantsRebindWhenTheyChange) {
     for (const auto& order : {std::vector<core::Draw>{pass, fail}, std::vector<core::Draw>{fail, pass}, std::vector<core::Draw>{pass, fail, pass, fail}}) {
         core::Frame f = whole;
         f.draws = order;
-        for (int n : {1, 2, 3, 7}) {
-            SCOPED_TRACE(std::to_string(n) + " submissions, " + std::to_string(order.size()) + " draws");
-            core::Image im;
-            const std::size_t before = vb.validationMessageCount();
-            vb.setSubmissions(n);
-            ASSERT_TRUE(vb.render(f, im).ok());
-            EXPECT_EQ(vb.validationMessageCount(), before) << (vb.validationMessages().empty() ? "" : vb.validationMessages().back());
-            const core::Comparison c = core::compare(want, im, core::Tolerance{});
-            EXPECT_TRUE(c.pass()) << c.summary();
-        }
+        expectCutsRenderAs(f, want);
     }
-    vb.setSubmissions(0);
 }
 
 }  // namespace
