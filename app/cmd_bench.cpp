@@ -79,6 +79,7 @@ struct Config {
     std::string label;  // "llvmpipe GL (OSMesa), buffer objects"
     bool vk = false;
     int vkSubmissions = 0;  // VkOptions::submissions
+    backend_vk::ClearScene vkClear = backend_vk::ClearScene::Auto;  // vk+clear-apart, vk+clear-with-draws
     backend_gl::GlDriver driver = backend_gl::GlDriver::OSMesa;
     bool setSubmission = false;  // false: each draw keeps the model's own path
     bool midFrameFlush = false;  // NAME+flush: GlBackend::setMidFrameFlush
@@ -115,6 +116,14 @@ core::Status parseConfig(const std::string& fullName, Config& c) {
         c.label = "Lockstep Vulkan on lavapipe";
         return {};
     }
+    // Not among the defaults: what backend_vk's choice of where the clear is rasterised gains
+    // (backend_vk::ClearScene; `vk` chooses by LP_NUM_THREADS).
+    if (name == "vk+clear-apart" || name == "vk+clear-with-draws") {
+        c.vk = true;
+        c.vkClear = name == "vk+clear-apart" ? backend_vk::ClearScene::Apart : backend_vk::ClearScene::WithDraws;
+        c.label = name == "vk+clear-apart" ? "Lockstep Vulkan on lavapipe, the clear a scene of its own" : "Lockstep Vulkan on lavapipe, the clear in the draws' scene";
+        return {};
+    }
     if (name.rfind("vk-", 0) == 0) {  // vk-N: each frame in N submissions (vk: automatic)
         const std::string n = name.substr(3);
         if (n.empty() || n.size() > 2 || n.find_first_not_of("0123456789") != std::string::npos || std::stoi(n) < 1)
@@ -130,7 +139,7 @@ core::Status parseConfig(const std::string& fullName, Config& c) {
     if (drv == "osmesa") c.driver = backend_gl::GlDriver::OSMesa, dl = "llvmpipe GL (OSMesa)";
     else if (drv == "egl") c.driver = backend_gl::GlDriver::Egl, dl = "llvmpipe GL (EGL)";
     else if (drv == "zink") c.driver = backend_gl::GlDriver::Zink, dl = "zink GL on lavapipe";
-    else return core::Status::error("lockstep bench: configuration '" + name + "': expected vk, vk-N or osmesa|egl|zink-model|imm|ae|da|de|bo (GL ones with an optional +flush)");
+    else return core::Status::error("lockstep bench: configuration '" + name + "': expected vk, vk-N, vk+clear-apart, vk+clear-with-draws or osmesa|egl|zink-model|imm|ae|da|de|bo (GL ones with an optional +flush)");
     if (c.midFrameFlush) dl += ", glFlush mid-frame";
     if (path == "model") {
         c.label = dl + ", the model's own paths";
@@ -249,6 +258,7 @@ int runChild(const std::string& configName) {
         std::unique_ptr<backend_vk::VkBackend> b;
         backend_vk::VkOptions o;
         o.submissions = c.vkSubmissions;
+        o.clearScene = c.vkClear;
         st = backend_vk::createVkBackend(o, b);
         backend = std::move(b);
     } else {
@@ -384,11 +394,15 @@ bool startChild(Child& c, int threads, double timeout) {
         ::close(r), ::close(w);
         ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
         if (!c.config.vk && c.config.driver == backend_gl::GlDriver::OSMesa) ::unsetenv("GALLIUM_DRIVER");
-        std::vector<std::string> argv = {"/proc/self/exe", "bench", "--child", c.config.name};
+        // LOCKSTEP_BENCH_SELF: the program to start instead of this one, e.g. build/app/lockstep
+        // when the bench runs under valgrind (where /proc/self/exe is valgrind's own tool).
+        const char* self = std::getenv("LOCKSTEP_BENCH_SELF");
+        if (!self || !*self) self = "/proc/self/exe";
+        std::vector<std::string> argv = {self, "bench", "--child", c.config.name};
         std::vector<char*> cargv;
         for (auto& s : argv) cargv.push_back(s.data());
         cargv.push_back(nullptr);
-        ::execv("/proc/self/exe", cargv.data());
+        ::execv(self, cargv.data());
         std::_Exit(kFailure);
     }
     ::close(in[0]), ::close(out[1]);

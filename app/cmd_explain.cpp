@@ -257,7 +257,10 @@ void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out)
             "VK_FRONT_FACE_CLOCKWISE",
             "core/ff/plan.cpp (planDraw), backend_vk/vk_pipeline.cpp");
     out.add("Clear", "glClearColor" + vec(f.clearColor) + ", glClearDepth(" + num(f.clearDepth) + "), glClear(COLOR | DEPTH)",
-            "the render pass clears: VkRenderPassBeginInfo.pClearValues (colour as floats, depth as the D24 value GL's clear stores)",
+            "the render pass clears: VkRenderPassBeginInfo.pClearValues (colour as floats, depth as the D24 value GL's clear stores). "
+            "With raster threads lavapipe rasterises that clear as a scene of its own while it bins the draws; with LP_NUM_THREADS=0 "
+            "the first pipeline is bound before the render pass begins, and each tile is cleared just before it is shaded, as on GL "
+            "(backend_vk::ClearScene)",
             "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record)");
     if (f.draws.size() > 1)
         out.add("Between draws", "each draw sets its own state (glMaterialfv, the matrix stack, glEnable / glDisable, glColor4f); "
@@ -273,7 +276,8 @@ void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out)
                                   "then vkWaitForFences: lavapipe rasterises the first part while it bins the next (a frame of " +
                                   std::to_string(backend_vk::kSplitIndices) + " indices or more is cut in two)"
                             : "one submission with the fence, then vkWaitForFences (frames of " + std::to_string(backend_vk::kSplitIndices) +
-                                  " indices or more are cut in two, so lavapipe can rasterise the first half while it bins the second)",
+                                  " indices or more are cut in two, so lavapipe can rasterise the first half while it bins the second, "
+                                  "unless LP_NUM_THREADS=0)",
             "backend_vk/vk_backend.cpp (record, cut), docs/design-notes.md");
     if (!f.projection.empty() || !f.view.empty()) {
         std::string ops;

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <unordered_map>
 
@@ -149,6 +150,9 @@ struct VkBackend::Impl {
     VkPipelines pipes;
     int submissions = 0;   // VkOptions::submissions
     std::size_t lastSubmissions = 0;  // of the last frame
+    ClearScene clearScene = ClearScene::Auto;      // VkOptions::clearScene
+    ClearScene lastClear = ClearScene::Auto;       // where the last frame's clear went
+    bool noRasterThreads = false;                  // LP_NUM_THREADS=0 when created
     int positionForm = 0;  // ff.vert specialisation constant FF_SPEC_POSITION_FORM (experiments only)
 
     // target, recreated on size change
@@ -202,6 +206,9 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     LOCKSTEP_TRY(res.create(vk, ctx));
     LOCKSTEP_TRY(pipes.create(vk, ctx, opt.textbookShader ? shaders::ShaderKind::Textbook : shaders::ShaderKind::Exact));
     submissions = opt.submissions;
+    clearScene = opt.clearScene;
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    noRasterThreads = threads && std::string_view(threads) == "0";
     // The set-0 and set-2 descriptors: a dynamic uniform buffer each (all of a draw's constants for
     // the vertex stage, the fragment stage's 32 bytes), written when the buffer is (re)created.
     VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2};
@@ -630,7 +637,10 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
     core::Trace* trace = vk.trace();
     std::uint64_t total = 0;
     for (const Recorded& r : recs) total += indexCount(r);
-    const std::size_t wanted = submissions > 0 ? std::size_t(submissions) : total >= kSplitIndices ? kSubmissions : 1;
+    // With LP_NUM_THREADS=0 llvmpipe rasterises in lavapipe's queue thread as it ends each
+    // submission: nothing overlaps, and a second submission only reads every tile it touches back
+    // from L3 once more. So then one.
+    const std::size_t wanted = submissions > 0 ? std::size_t(submissions) : !noRasterThreads && total >= kSplitIndices ? kSubmissions : 1;
     const std::vector<std::size_t> ends = cut(recs, wanted, total);
     VkClearValue clears[2];
     clears[0].color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
@@ -640,9 +650,30 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
     const VkRect2D scissor{{0, 0}, {uint32_t(width), uint32_t(height)}};
     const std::size_t n = ends.size();
     lastSubmissions = n;
+    // Where the clear is rasterised (ClearScene, vk_backend.h). lavapipe starts every command
+    // buffer with its framebuffer's sample count at 0 and sets it from the first pipeline bound
+    // (lvp_execute.c update_samples); llvmpipe takes the new count for a new framebuffer and
+    // flushes (lp_setup_bind_framebuffer). Bound inside the render pass, that flush sends the
+    // pass's clear to the raster threads as a scene of its own: the threads clear every tile while
+    // the queue thread bins the draws, and the fragment shader later reads the cleared tiles from
+    // L3 (2 MB at 512x512 is more than a core's L2). Bound before the pass, the sample count is
+    // already set, nothing flushes, and each tile is cleared just before it is shaded: less CPU
+    // work, but the clear no longer overlaps the binning. docs/performance.md measures both.
+    const bool clearWithDraws = clearScene == ClearScene::WithDraws || (clearScene == ClearScene::Auto && noRasterThreads);
+    lastClear = clearWithDraws ? ClearScene::WithDraws : ClearScene::Apart;
     for (std::size_t k = 0, next = 0; k < n; ++k) {
         VkCommandBuffer cmd = VK_NULL_HANDLE;
         LOCKSTEP_TRY(res.beginFrameChunk(k, cmd));
+        // What this command buffer has bound: a bind is recorded only when it changes (the
+        // pipelines share one layout, so a new pipeline keeps the sets and the vertex buffers).
+        VkPipeline bound = VK_NULL_HANDLE;
+        if (k == 0 && clearWithDraws)
+            for (std::size_t j = 0; j < ends[0]; ++j)
+                if (!recs[j].list->second.indices.empty()) {
+                    vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, recs[j].pipeline);
+                    bound = recs[j].pipeline;
+                    break;
+                }
         VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         rbi.renderPass = n == 1 ? pipes.renderPass : k == 0 ? pipes.renderPassFirst : k + 1 == n ? pipes.renderPassLast : pipes.renderPassMiddle;
         rbi.framebuffer = framebuffer;
@@ -652,14 +683,11 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
         vk.CmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
         vk.CmdSetViewport(cmd, 0, 1, &viewport);  // positive height: memory row 0 = GL window row 0
         vk.CmdSetScissor(cmd, 0, 1, &scissor);
-        // What this command buffer has bound: a bind is recorded only when it changes (the
-        // pipelines share one layout, so a new pipeline keeps the sets and the vertex buffers).
         // Set 0 is bound with every draw, for its dynamic offset (the draw's FFUniforms); set 2
         // only when the fragment stage's 32 bytes differ from those bound. That matters to
         // llvmpipe (Mesa 22.3): any new fragment constant buffer makes it store its whole
         // fragment state again (lp_setup.c try_update_scene_state: 33 KB, compared and copied
         // into the scene), even when the bytes are the same.
-        VkPipeline bound = VK_NULL_HANDLE;
         VkDescriptorSet boundTextures = VK_NULL_HANDLE;
         const char* boundFragment = nullptr;  // the fragment constants set 2 points at
         const void* boundGeometry = nullptr;  // the MeshGpu or EdgeFlagGeometry whose buffers are bound
@@ -791,6 +819,8 @@ bool VkBackend::lastTiming(core::FrameTiming& out) const {
 }
 
 void VkBackend::setSubmissions(int submissions) { impl_->submissions = submissions; }
+void VkBackend::setClearScene(ClearScene where) { impl_->clearScene = where; }
+ClearScene VkBackend::lastClearScene() const { return impl_->lastClear; }
 std::size_t VkBackend::lastSubmissionCount() const { return impl_->lastSubmissions; }
 std::size_t VkBackend::validationMessageCount() const { return impl_->ctx.messages.size(); }
 const std::vector<std::string>& VkBackend::validationMessages() const { return impl_->ctx.messages; }

@@ -26,8 +26,17 @@
 namespace lockstep::backend_vk {
 
 // With VkOptions::submissions 0, a frame of at least this many indices goes in two submissions
-// (lavapipe rasterises the first while it bins the second; record() in vk_backend.cpp).
+// (lavapipe rasterises the first while it bins the second; record() in vk_backend.cpp), unless
+// LP_NUM_THREADS is 0 (no raster threads: one).
 constexpr std::uint64_t kSplitIndices = 3000;
+
+// Where the render pass's clear is rasterised (lavapipe, Mesa 22.3; record() in vk_backend.cpp):
+// Apart, as a scene of its own that the raster threads run while the queue thread bins the draws
+// (the fragment shader then reads each cleared tile back from L3); WithDraws, in the draws' scene,
+// each tile cleared just before it is shaded (as llvmpipe GL does), by binding the first pipeline
+// before the render pass begins. Auto: WithDraws when LP_NUM_THREADS is 0 (no raster threads,
+// nothing to overlap), Apart otherwise. The pixels are the same.
+enum class ClearScene { Auto, Apart, WithDraws };
 
 struct VkOptions {
     bool validation = false;  // enable VK_LAYER_KHRONOS_validation + a debug messenger
@@ -35,6 +44,7 @@ struct VkOptions {
     core::Trace* trace = nullptr;  // when set, the set-up's calls are traced too (phase Setup)
     bool textbookShader = false;   // ff_textbook.vert instead of ff.vert (`--shader textbook`: the lesson, not exact)
     int submissions = 0;           // a frame's draws in this many submissions (0: automatic)
+    ClearScene clearScene = ClearScene::Auto;
 };
 
 class VkBackend : public core::Backend {
@@ -64,6 +74,10 @@ public:
     // last draw() cut its frame into (see record() in vk_backend.cpp).
     void setSubmissions(int submissions);
     std::size_t lastSubmissionCount() const;
+    // Where the next frames' clears are rasterised (VkOptions::clearScene), and where the last
+    // draw() put its clear (Apart or WithDraws; Auto before the first frame).
+    void setClearScene(ClearScene where);
+    ClearScene lastClearScene() const;
 
     // Validation-layer messages (severity >= warning, or any validation-type message) since creation.
     std::size_t validationMessageCount() const;

@@ -2,7 +2,9 @@
 // clearing, the others loading, triangle lists split between two triangles) renders the same
 // colour and depth, bit for bit, as the same frame in one submission: every built-in model at random
 // times and control values, and generated frames of every feature the fuzzer knows.
+#include <cstdlib>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +14,7 @@
 #include "core/io/case_file.h"
 #include "core/models.h"
 #include "core/scene.h"
+#include "core/trace.h"
 
 using namespace lockstep;
 
@@ -236,6 +239,54 @@ TEST(VkSubmissions, FragmentConstantsRebindWhenTheyChange) {
         f.draws = order;
         expectCutsRenderAs(f, want);
     }
+}
+
+// Where the render pass's clear is rasterised (backend_vk::ClearScene): with the draws, the frame's
+// first pipeline is bound before the render pass begins (so that lavapipe does not flush the clear
+// as a scene of its own); apart, inside it. Either way, in one submission or cut, and for a frame
+// of the clear alone, the pixels are the same. Auto follows LP_NUM_THREADS.
+TEST(VkSubmissions, TheClearWithTheDrawsOrApartRendersTheSame) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    backend_vk::VkBackend& b = *vk().b;
+    core::Frame clearOnly = firstModelFrame();
+    clearOnly.draws.clear();
+    for (const core::Frame& f : {firstModelFrame(), clearOnly}) {
+        core::Image ref;
+        b.setClearScene(backend_vk::ClearScene::Apart);
+        b.setSubmissions(1);
+        ASSERT_TRUE(b.render(f, ref).ok());
+        for (backend_vk::ClearScene where : {backend_vk::ClearScene::Apart, backend_vk::ClearScene::WithDraws})
+            for (int n : {1, 3}) {
+                core::Trace trace;
+                core::Image im;
+                b.setClearScene(where);
+                b.setSubmissions(n);
+                b.setTrace(&trace);
+                const core::Status s = b.render(f, im);
+                b.setTrace(nullptr);
+                ASSERT_TRUE(s.ok()) << s.message();
+                EXPECT_EQ(b.lastClearScene(), where);
+                const core::Comparison c = core::compare(ref, im, core::Tolerance{});
+                EXPECT_TRUE(c.pass()) << (where == backend_vk::ClearScene::Apart ? "apart, " : "with the draws, ") << n
+                                      << " submission(s): " << c.summary();
+                std::size_t bind = trace.calls.size(), begin = trace.calls.size();
+                for (std::size_t i = trace.calls.size(); i-- > 0;) {
+                    if (trace.calls[i].phase != core::TracePhase::Frame) continue;
+                    if (trace.calls[i].name == "vkCmdBindPipeline") bind = i;
+                    if (trace.calls[i].name == "vkCmdBeginRenderPass") begin = i;
+                }
+                ASSERT_LT(begin, trace.calls.size()) << "no vkCmdBeginRenderPass traced";
+                if (f.draws.empty()) EXPECT_EQ(bind, trace.calls.size()) << "a pipeline bound for a frame without draws";
+                else if (where == backend_vk::ClearScene::WithDraws) EXPECT_LT(bind, begin);
+                else EXPECT_GT(bind, begin);
+            }
+    }
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    b.setClearScene(backend_vk::ClearScene::Auto);
+    b.setSubmissions(0);
+    core::Image im;
+    ASSERT_TRUE(b.render(firstModelFrame(), im).ok());
+    EXPECT_EQ(b.lastClearScene(), threads && std::string(threads) == "0" ? backend_vk::ClearScene::WithDraws : backend_vk::ClearScene::Apart);
 }
 
 }  // namespace
