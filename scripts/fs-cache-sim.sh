@@ -5,12 +5,14 @@
 # the same order every time: the counts are the same from run to run, unlike the perf samples.
 # Three configurations: osmesa-model (llvmpipe GL), vk+clear-apart (the render pass's clear
 # rasterised as a scene of its own, as backend_vk does with raster threads) and vk+clear-with-draws
-# (the clear in the draws' scene; backend_vk::ClearScene). Per frame, for the fragment shading
+# (the clear in the draws' scene, as backend_vk does with LP_NUM_THREADS=0; backend_vk::ClearScene).
+# At LP_NUM_THREADS=0 backend_vk does not cut frames: both Vulkan ones are one submission. Per
+# frame, for the fragment shading
 # (llvmpipe's lp_rast_shade_* with the JIT code they call) and the clears (lp_rast_clear_*):
 # instructions, L1 data read misses, L2 read misses and L2 write misses
 # (scripts/callgrind-groups.py).
 # Needs Mesa with symbols (scripts/build-mesa-symbols.sh PREFIX) so that llvmpipe's functions have
-# names, and valgrind (Debian package valgrind). About a minute per configuration.
+# names, and valgrind (Debian package valgrind). About a minute per configuration, two at a time.
 # Usage: scripts/fs-cache-sim.sh PREFIX [MODEL] [BUILD]   (default refrigerator, build; REPS=N frames
 # measured after 2 warm-up frames, default 4)
 set -euo pipefail
@@ -40,7 +42,9 @@ run() {  # run CONFIG: the bench's frames of the model on CONFIG under callgrind
     || { echo "fs-cache-sim.sh: $1 failed:" >&2; grep -v '^==' "$tmp/$1.log" >&2; exit 1; }
 }
 configs="osmesa-model vk+clear-apart vk+clear-with-draws"
-for c in $configs; do run "$c" & done; wait
+pids=()
+for c in $configs; do run "$c" & pids+=($!); done
+for p in "${pids[@]}"; do wait "$p" || exit 1; done
 frames=$((reps + warmup))
 echo "$model, $frames frames (LP_NUM_THREADS=0; L1d $d1, L2 $l2 as SIZE,WAYS,LINE), per frame:"
 echo
