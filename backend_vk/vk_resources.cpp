@@ -111,14 +111,18 @@ Status VkResources::createBuffer(VkDeviceSize size, VkBufferUsageFlags usage, Bu
     return {};
 }
 
-Status VkResources::carve(uint32_t type, bool images, VkDeviceSize size, VkDeviceSize align, Range& r, const char* what) {
+Status VkResources::carve(uint32_t type, bool images, VkDeviceSize size, VkDeviceSize align, Range& r, const char* what, const Range* apart) {
     for (int pass = 0; pass < 2; ++pass) {
         for (std::size_t i = 0; i < blocks_.size(); ++i) {
             Block& blk = blocks_[i];
             if (blk.type != type || blk.images != images) continue;
             for (auto it = blk.free.begin(); it != blk.free.end(); ++it) {
                 const VkDeviceSize start = it->first, end = it->first + it->second;
-                const VkDeviceSize at = (start + align - 1) / align * align;
+                VkDeviceSize at = (start + align - 1) / align * align;
+                if (apart && apart->block == int(i) && kApart % align == 0 && apart->offset % align == 0) {
+                    const VkDeviceSize want = (apart->offset + kApart) % 4096;
+                    at += (want + 4096 - at % 4096) % 4096;
+                }
                 if (at + size > end) continue;
                 blk.free.erase(it);
                 if (at > start) blk.free.emplace(start, at - start);
@@ -170,7 +174,8 @@ void VkResources::destroyBuffer(Buffer& b) {
     b = Buffer{};
 }
 
-Status VkResources::createImage(int w, int h, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect, ImageGpu& out) {
+Status VkResources::createImage(int w, int h, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect, ImageGpu& out,
+                                const ImageGpu* apart) {
     Vk& vk = *vk_;
     const VkDevice device = ctx_->device;
     VkImageCreateInfo ii{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -191,7 +196,8 @@ Status VkResources::createImage(int w, int h, VkFormat format, VkImageUsageFlags
     if (type == UINT32_MAX) return Status::error("backend_vk: no memory type for an image");
     if (req.size <= kBlockSize / 2) {
         Range r;
-        LOCKSTEP_TRY(carve(type, true, req.size, std::max<VkDeviceSize>(req.alignment, 16), r, "an image"));
+        const Range away{apart ? apart->block : -1, apart ? apart->offset : 0, 0};
+        LOCKSTEP_TRY(carve(type, true, req.size, std::max<VkDeviceSize>(req.alignment, 16), r, "an image", apart ? &away : nullptr));
         out.block = r.block;
         out.offset = r.offset;
         out.reserved = r.reserved;

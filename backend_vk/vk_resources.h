@@ -63,8 +63,11 @@ public:
     }
     void destroyBuffer(Buffer& b);
 
-    // A w x h optimal-tiling image (device-local memory when there is any) and its view.
-    core::Status createImage(int w, int h, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect, ImageGpu& out);
+    // A w x h optimal-tiling image (device-local memory when there is any) and its view. With
+    // `apart`, an image carved from the same block is placed 1024 bytes (mod 4096) from it: the
+    // depth image beside the colour image (see kApart).
+    core::Status createImage(int w, int h, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect, ImageGpu& out,
+                             const ImageGpu* apart = nullptr);
     void destroyImage(ImageGpu& img);
     // A R8G8B8A8_UNORM texture (GL_RGBA8, row 0 = t 0) filled through a staging buffer and left in
     // SHADER_READ_ONLY_OPTIMAL. Submits on uploadCmd and waits.
@@ -84,6 +87,13 @@ public:
     }
 
     static constexpr VkDeviceSize kBlockSize = VkDeviceSize(16) << 20;
+    // Where an image goes from the one it is created `apart` from, modulo 4096 bytes. Carved one
+    // after the other, two images of 1 MB start at the same address modulo 4096, so llvmpipe's
+    // fragment code finds a pixel's colour and its depth in the same L1 set (and its depth loads
+    // alias its colour stores): scripts/fs-cache-sim.sh counted 17 to 25 % more L1 read misses in
+    // VK's fragment shading than in GL's, whose two buffers are separate allocations, and as many
+    // as GL's with the depth image a quarter of the way (16 lines of 64 bytes) further on.
+    static constexpr VkDeviceSize kApart = 1024;
     std::size_t blockCount() const { return blocks_.size(); }
 
 private:
@@ -99,8 +109,9 @@ private:
         VkDeviceSize offset = 0, reserved = 0;
     };
     // Places `size` bytes at `align` in a block of memory type `type` holding images or buffers
-    // (a new block when none fits).
-    core::Status carve(uint32_t type, bool images, VkDeviceSize size, VkDeviceSize align, Range& r, const char* what);
+    // (a new block when none fits); in block `apart->block`, at apart->offset + kApart modulo 4096.
+    core::Status carve(uint32_t type, bool images, VkDeviceSize size, VkDeviceSize align, Range& r, const char* what,
+                       const Range* apart = nullptr);
     void release(const Range& r);
     core::Status beginOnce(VkCommandBuffer c);  // vkBeginCommandBuffer for one submission
 

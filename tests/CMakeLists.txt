@@ -33,6 +33,10 @@ target_compile_definitions(lockstep_vk_bp_tests PRIVATE LOCKSTEP_SOURCE_DIR="${P
 gtest_discover_tests(lockstep_vk_bp_tests TEST_PREFIX "vk." DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_env}")
 
 # A frame cut into several Vulkan submissions renders what one submission does (models, generated frames).
+add_executable(lockstep_vk_resource_tests test_vk_resources.cpp)
+target_link_libraries(lockstep_vk_resource_tests PRIVATE lockstep_core lockstep_vk GTest::gtest_main)
+gtest_discover_tests(lockstep_vk_resource_tests TEST_PREFIX "vk." DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_env}")
+
 add_executable(lockstep_vk_submission_tests test_vk_submissions.cpp)
 target_link_libraries(lockstep_vk_submission_tests PRIVATE lockstep_core lockstep_vk GTest::gtest_main)
 gtest_discover_tests(lockstep_vk_submission_tests TEST_PREFIX "vk." DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${_env}")
