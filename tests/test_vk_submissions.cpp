@@ -262,9 +262,11 @@ TEST(VkSubmissions, TheClearWithTheDrawsOrApartRendersTheSame) {
                 b.setClearScene(where);
                 b.setSubmissions(n);
                 b.setTrace(&trace);
+                const std::size_t before = b.validationMessageCount();
                 const core::Status s = b.render(f, im);
                 b.setTrace(nullptr);
                 ASSERT_TRUE(s.ok()) << s.message();
+                EXPECT_EQ(b.validationMessageCount(), before) << (b.validationMessages().empty() ? "" : b.validationMessages().back());
                 EXPECT_EQ(b.lastClearScene(), where);
                 const core::Comparison c = core::compare(ref, im, core::Tolerance{});
                 EXPECT_TRUE(c.pass()) << (where == backend_vk::ClearScene::Apart ? "apart, " : "with the draws, ") << n
