@@ -119,9 +119,10 @@ core::Status parseConfig(const std::string& fullName, Config& c) {
     // Not among the defaults: what backend_vk's choice of where the clear is rasterised gains
     // (backend_vk::ClearScene; `vk` chooses by LP_NUM_THREADS).
     if (name == "vk+clear-apart" || name == "vk+clear-with-draws") {
+        const bool apart = name == "vk+clear-apart";
         c.vk = true;
-        c.vkClear = name == "vk+clear-apart" ? backend_vk::ClearScene::Apart : backend_vk::ClearScene::WithDraws;
-        c.label = name == "vk+clear-apart" ? "Lockstep Vulkan on lavapipe, the clear a scene of its own" : "Lockstep Vulkan on lavapipe, the clear in the draws' scene";
+        c.vkClear = apart ? backend_vk::ClearScene::Apart : backend_vk::ClearScene::WithDraws;
+        c.label = std::string("Lockstep Vulkan on lavapipe, the clear ") + (apart ? "a scene of its own" : "in the draws' scene");
         return {};
     }
     if (name.rfind("vk-", 0) == 0) {  // vk-N: each frame in N submissions (vk: automatic)

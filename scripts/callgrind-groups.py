@@ -25,7 +25,7 @@ def main():
         sys.exit(2)
     events, npos = None, 1
     names = {}  # compressed name id -> name (fn= and cfn= share one table)
-    fn, callee, in_call = "", "", False
+    group, callee_group, in_call = None, None, False  # the groups of the current function and callee
     totals = {n: None for n, _ in groups}
 
     def group_of(name):
@@ -54,23 +54,21 @@ def main():
         elif line.startswith("positions:"):
             npos = len(line.split()) - 1
         elif line.startswith("fn="):
-            fn = name(line[3:])
+            group = group_of(name(line[3:]))
         elif line.startswith("cfn="):
-            callee = name(line[4:])
+            callee_group = group_of(name(line[4:]))
         elif line.startswith("calls="):
             in_call = True
         elif line and (line[0].isdigit() or line[0] in "+-*"):
             if events is None:
                 print(f"callgrind-groups.py: {path}:{no}: a cost line before the 'events:' line", file=sys.stderr)
                 sys.exit(2)
-            fields = line.split()
-            g = group_of(fn)
             if in_call:
                 in_call = False
-                if g is not None and group_of(callee) != g:
-                    add(g, fields)
-            elif g is not None:
-                add(g, fields)
+                if group is not None and callee_group != group:
+                    add(group, line.split())
+            elif group is not None:
+                add(group, line.split())
     if events is None:
         print(f"callgrind-groups.py: {path}: not a callgrind profile (no 'events:' line)", file=sys.stderr)
         sys.exit(2)
