@@ -79,7 +79,8 @@ struct Config {
     std::string label;  // "llvmpipe GL (OSMesa), buffer objects"
     bool vk = false;
     int vkSubmissions = 0;  // VkOptions::submissions
-    backend_vk::ClearScene vkClear = backend_vk::ClearScene::Auto;  // vk+clear-apart, vk+clear-with-draws
+    backend_vk::ClearScene vkClear = backend_vk::ClearScene::Auto;  // vk+clear-apart, vk+clear-with-draws, vk+halves
+    double vkFirstShare = backend_vk::kFirstShare;                  // vk+halves: 0
     backend_gl::GlDriver driver = backend_gl::GlDriver::OSMesa;
     bool setSubmission = false;  // false: each draw keeps the model's own path
     bool midFrameFlush = false;  // NAME+flush: GlBackend::setMidFrameFlush
@@ -100,6 +101,7 @@ std::vector<std::string> allConfigNames() {
     v.push_back("zink-model");
     v.push_back("vk");
     v.push_back("vk-1");  // what cutting a frame in two submissions gains (backend_vk's record())
+    v.push_back("vk+halves");  // what the small first submission and the clear in its scene gain
     return v;
 }
 
@@ -118,6 +120,14 @@ core::Status parseConfig(const std::string& fullName, Config& c) {
     }
     // Not among the defaults: what backend_vk's choice of where the clear is rasterised gains
     // (backend_vk::ClearScene; `vk` chooses by LP_NUM_THREADS).
+    // The cut backend_vk made before kFirstShare: two equal halves, the clear a scene of its own.
+    if (name == "vk+halves") {
+        c.vk = true;
+        c.vkFirstShare = 0;
+        c.vkClear = backend_vk::ClearScene::Apart;
+        c.label = "Lockstep Vulkan on lavapipe, cut in equal halves, the clear a scene of its own";
+        return {};
+    }
     if (name == "vk+clear-apart" || name == "vk+clear-with-draws") {
         const bool apart = name == "vk+clear-apart";
         c.vk = true;
@@ -140,7 +150,7 @@ core::Status parseConfig(const std::string& fullName, Config& c) {
     if (drv == "osmesa") c.driver = backend_gl::GlDriver::OSMesa, dl = "llvmpipe GL (OSMesa)";
     else if (drv == "egl") c.driver = backend_gl::GlDriver::Egl, dl = "llvmpipe GL (EGL)";
     else if (drv == "zink") c.driver = backend_gl::GlDriver::Zink, dl = "zink GL on lavapipe";
-    else return core::Status::error("lockstep bench: configuration '" + name + "': expected vk, vk-N, vk+clear-apart, vk+clear-with-draws or osmesa|egl|zink-model|imm|ae|da|de|bo (GL ones with an optional +flush)");
+    else return core::Status::error("lockstep bench: configuration '" + name + "': expected vk, vk-N, vk+clear-apart, vk+clear-with-draws, vk+halves or osmesa|egl|zink-model|imm|ae|da|de|bo (GL ones with an optional +flush)");
     if (c.midFrameFlush) dl += ", glFlush mid-frame";
     if (path == "model") {
         c.label = dl + ", the model's own paths";
@@ -260,6 +270,7 @@ int runChild(const std::string& configName) {
         backend_vk::VkOptions o;
         o.submissions = c.vkSubmissions;
         o.clearScene = c.vkClear;
+        o.firstShare = c.vkFirstShare;
         st = backend_vk::createVkBackend(o, b);
         backend = std::move(b);
     } else {

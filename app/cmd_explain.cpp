@@ -258,9 +258,8 @@ void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out)
             "core/ff/plan.cpp (planDraw), backend_vk/vk_pipeline.cpp");
     out.add("Clear", "glClearColor" + vec(f.clearColor) + ", glClearDepth(" + num(f.clearDepth) + "), glClear(COLOR | DEPTH)",
             "the render pass clears: VkRenderPassBeginInfo.pClearValues (colour as floats, depth as the D24 value GL's clear stores). "
-            "With raster threads lavapipe rasterises that clear as a scene of its own while it bins the draws; with LP_NUM_THREADS=0 "
-            "the first pipeline is bound before the render pass begins, and each tile is cleared just before it is shaded, as on GL "
-            "(backend_vk::ClearScene)",
+            "The frame's first pipeline is bound before the render pass begins: bound inside it, lavapipe would rasterise the clear "
+            "as a scene of its own; this way each tile is cleared just before it is shaded, as on GL (backend_vk::ClearScene)",
             "core/ff/plan.cpp (planDraw), backend_vk/vk_backend.cpp (record)");
     if (f.draws.size() > 1)
         out.add("Between draws", "each draw sets its own state (glMaterialfv, the matrix stack, glEnable / glDisable, glColor4f); "
@@ -274,10 +273,10 @@ void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out)
             submissions > 1 ? std::to_string(submissions) +
                                   " submissions, each its own render pass (the first clears, the others load), only the last with the fence, "
                                   "then vkWaitForFences: lavapipe rasterises the first part while it bins the next (a frame of " +
-                                  std::to_string(backend_vk::kSplitIndices) + " indices or more is cut in two)"
+                                  std::to_string(backend_vk::kSplitIndices) + " indices or more is cut in two, the first part a tenth of them)"
                             : "one submission with the fence, then vkWaitForFences (frames of " + std::to_string(backend_vk::kSplitIndices) +
-                                  " indices or more are cut in two, so lavapipe can rasterise the first half while it bins the second, "
-                                  "unless LP_NUM_THREADS=0)",
+                                  " indices or more are cut in two, a tenth of them first, so lavapipe can rasterise that tenth while it "
+                                  "bins the rest, unless LP_NUM_THREADS=0)",
             "backend_vk/vk_backend.cpp (record, cut), docs/design-notes.md");
     if (!f.projection.empty() || !f.view.empty()) {
         std::string ops;

@@ -111,14 +111,23 @@ std::uint64_t indexCount(const Recorded& r) {
     return r.count != UINT32_MAX ? r.count : r.edges ? r.edges->count : r.list->second.indices.size();
 }
 
-// Cuts `recs` (`total` indices) into `n` runs of about equal index counts and returns where each run ends. A
-// splittable pass that straddles a cut is split there, at a triangle boundary: the two halves draw
-// the same triangles in the same order. Runs are never empty, so there may be fewer than `n`.
-std::vector<std::size_t> cut(std::vector<Recorded>& recs, std::size_t n, std::uint64_t total) {
+// The index at which the k-th of `n` runs of `total` indices ends (k < n): the first run takes
+// `firstShare` of them (VkOptions::firstShare), the others the rest in equal parts; every run an
+// equal part when `firstShare` is 0 or less, or not below 1/n.
+std::uint64_t cutTarget(std::uint64_t total, std::size_t k, std::size_t n, double firstShare) {
+    if (!(firstShare > 0 && firstShare < 1.0 / double(n))) return total * k / n;
+    const auto first = std::uint64_t(double(total) * firstShare);
+    return first + (total - first) * (k - 1) / (n - 1);
+}
+
+// Cuts `recs` (`total` indices) into `n` runs (their sizes from cutTarget) and returns where each
+// run ends. A splittable pass that straddles a cut is split there, at a triangle boundary: the two
+// parts draw the same triangles in the same order. Runs are never empty, so there may be fewer than `n`.
+std::vector<std::size_t> cut(std::vector<Recorded>& recs, std::size_t n, std::uint64_t total, double firstShare) {
     std::vector<std::size_t> ends;
     std::uint64_t done = 0;
     for (std::size_t i = 0, k = 1; i < recs.size() && k < n; ++i) {
-        const std::uint64_t m = indexCount(recs[i]), target = total * k / n;
+        const std::uint64_t m = indexCount(recs[i]), target = cutTarget(total, k, n, firstShare);
         if (recs[i].splittable && done < target && done + m > target) {
             const uint32_t before = uint32_t((target - done) / 3 * 3);  // indices of recs[i] before the cut
             if (before > 0 && before < m) {
@@ -149,6 +158,7 @@ struct VkBackend::Impl {
     VkResources res;
     VkPipelines pipes;
     int submissions = 0;   // VkOptions::submissions
+    double firstShare = kFirstShare;  // VkOptions::firstShare
     std::size_t lastSubmissions = 0;  // of the last frame
     ClearScene clearScene = ClearScene::Auto;      // VkOptions::clearScene
     ClearScene lastClear = ClearScene::Auto;       // where the last frame's clear went
@@ -206,6 +216,7 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     LOCKSTEP_TRY(res.create(vk, ctx));
     LOCKSTEP_TRY(pipes.create(vk, ctx, opt.textbookShader ? shaders::ShaderKind::Textbook : shaders::ShaderKind::Exact));
     submissions = opt.submissions;
+    firstShare = opt.firstShare;
     clearScene = opt.clearScene;
     const char* threads = std::getenv("LP_NUM_THREADS");
     noRasterThreads = threads && std::string_view(threads) == "0";
@@ -629,7 +640,10 @@ Status VkBackend::Impl::prepare(const core::Frame& frame, std::vector<Recorded>&
 // into llvmpipe, which shades the vertices and bins the triangles in that thread, and hands the
 // binned scene to its raster threads only when the submission ends. In one submission the raster
 // threads wait for all the binning, and the binning thread then waits for them. Cut in two, the
-// second half is binned while the first is rasterised. Each submission is its own render pass
+// second part is binned while the first is rasterised. The first part is small (kFirstShare of the
+// indices, vk_backend.h): the raster threads wait only for its binning, and with the clear in its
+// scene (the frame's first, usually large, draws) it still keeps them busy while the rest is
+// binned. Equal halves kept them idle for half the binning. Each submission is its own render pass
 // (the first clears, the others load), and nothing between them waits: lavapipe skips a
 // submission's first and last barrier. The pixels are the same: the same triangles reach the same
 // tiles in the same order. docs/performance.md measures what it gains.
@@ -641,7 +655,7 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
     // submission: nothing overlaps, and a second submission only reads every tile it touches back
     // from L3 once more. So then one.
     const std::size_t wanted = submissions > 0 ? std::size_t(submissions) : !noRasterThreads && total >= kSplitIndices ? kSubmissions : 1;
-    const std::vector<std::size_t> ends = cut(recs, wanted, total);
+    const std::vector<std::size_t> ends = cut(recs, wanted, total, firstShare);
     VkClearValue clears[2];
     clears[0].color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
     clears[1].depthStencil = {d24ClearDepth(frame.clearDepth), 0};
@@ -658,8 +672,9 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
     // the queue thread bins the draws, and the fragment shader later reads the cleared tiles from
     // L3 (2 MB at 512x512 is more than a core's L2). Bound before the pass, the sample count is
     // already set, nothing flushes, and each tile is cleared just before it is shaded: less CPU
-    // work, but the clear no longer overlaps the binning. docs/performance.md measures both.
-    const bool clearWithDraws = clearScene == ClearScene::WithDraws || (clearScene == ClearScene::Auto && noRasterThreads);
+    // work, and the clear no longer overlaps the binning, which matters little with the first
+    // submission a tenth of the frame. bench/performance-notes.md measures both.
+    const bool clearWithDraws = clearScene != ClearScene::Apart;
     lastClear = clearWithDraws ? ClearScene::WithDraws : ClearScene::Apart;
     for (std::size_t k = 0, next = 0; k < n; ++k) {
         VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -819,6 +834,7 @@ bool VkBackend::lastTiming(core::FrameTiming& out) const {
 }
 
 void VkBackend::setSubmissions(int submissions) { impl_->submissions = submissions; }
+void VkBackend::setFirstShare(double share) { impl_->firstShare = share; }
 void VkBackend::setClearScene(ClearScene where) { impl_->clearScene = where; }
 ClearScene VkBackend::lastClearScene() const { return impl_->lastClear; }
 std::size_t VkBackend::lastSubmissionCount() const { return impl_->lastSubmissions; }

@@ -30,12 +30,19 @@ namespace lockstep::backend_vk {
 // LP_NUM_THREADS is 0 (no raster threads: one).
 constexpr std::uint64_t kSplitIndices = 3000;
 
+// Of a frame cut into submissions, the first takes this share of its indices and the others share
+// the rest evenly (VkOptions::firstShare). lavapipe's raster threads can start only when the first
+// submission has been binned: the smaller it is, the sooner they start, as long as rasterising it
+// lasts while the queue thread bins the rest (record() in vk_backend.cpp; docs/design-notes.md).
+constexpr double kFirstShare = 0.1;
+
 // Where the render pass's clear is rasterised (lavapipe, Mesa 22.3; record() in vk_backend.cpp):
-// Apart, as a scene of its own that the raster threads run while the queue thread bins the draws
-// (the fragment shader then reads each cleared tile back from L3); WithDraws, in the draws' scene,
-// each tile cleared just before it is shaded (as llvmpipe GL does), by binding the first pipeline
-// before the render pass begins. Auto: WithDraws when LP_NUM_THREADS is 0 (no raster threads,
-// nothing to overlap), Apart otherwise. The pixels are the same.
+// Apart, as a scene of its own that the raster threads run while the queue thread bins the first
+// submission (the fragment shader then reads each cleared tile back from L3); WithDraws, in the
+// first submission's scene, each tile cleared just before it is shaded (as llvmpipe GL does), by
+// binding the first pipeline before the render pass begins. Auto is WithDraws: with the first
+// submission a tenth of the frame (kFirstShare) there is little binning for a clear apart to
+// overlap. The pixels are the same.
 enum class ClearScene { Auto, Apart, WithDraws };
 
 struct VkOptions {
@@ -44,6 +51,7 @@ struct VkOptions {
     core::Trace* trace = nullptr;  // when set, the set-up's calls are traced too (phase Setup)
     bool textbookShader = false;   // ff_textbook.vert instead of ff.vert (`--shader textbook`: the lesson, not exact)
     int submissions = 0;           // a frame's draws in this many submissions (0: automatic)
+    double firstShare = kFirstShare;  // of a cut frame's indices, in the first submission (0 or less: every submission an equal share)
     ClearScene clearScene = ClearScene::Auto;
 };
 
@@ -53,7 +61,8 @@ public:
     std::string_view name() const override { return "vk"; }
     core::DeviceInfo device() const override;
     // Records and submits one frame (render passes only: one submission, or two for a frame of
-    // 3000 indices or more, see record() in vk_backend.cpp), waits for the fence. A point size or line
+    // 3000 indices or more, the first with a tenth of them, see record() in vk_backend.cpp), waits
+    // for the fence. A point size or line
     // width outside the device's range fails before anything is drawn, naming the draw.
     // glPolygonMode with different front and back modes is recorded as two draws (front faces with
     // the back culled, then back faces with the front culled).
@@ -73,6 +82,8 @@ public:
     // How many submissions the next frames are cut into (VkOptions::submissions), and how many the
     // last draw() cut its frame into (see record() in vk_backend.cpp).
     void setSubmissions(int submissions);
+    // The share of a cut frame's indices in its first submission (VkOptions::firstShare).
+    void setFirstShare(double share);
     std::size_t lastSubmissionCount() const;
     // Where the next frames' clears are rasterised (VkOptions::clearScene), and where the last
     // draw() put its clear (Apart or WithDraws; Auto before the first frame).

@@ -2,9 +2,11 @@
 // clearing, the others loading, triangle lists split between two triangles) renders the same
 // colour and depth, bit for bit, as the same frame in one submission: every built-in model at random
 // times and control values, and generated frames of every feature the fuzzer knows.
+#include <cstdint>
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -244,7 +246,7 @@ TEST(VkSubmissions, FragmentConstantsRebindWhenTheyChange) {
 // Where the render pass's clear is rasterised (backend_vk::ClearScene): with the draws, the frame's
 // first pipeline is bound before the render pass begins (so that lavapipe does not flush the clear
 // as a scene of its own); apart, inside it. Either way, in one submission or cut, and for a frame
-// of the clear alone, the pixels are the same. Auto follows LP_NUM_THREADS.
+// of the clear alone, the pixels are the same. Auto is with the draws.
 TEST(VkSubmissions, TheClearWithTheDrawsOrApartRendersTheSame) {
     ASSERT_TRUE(vk().status.ok()) << vk().status.message();
     backend_vk::VkBackend& b = *vk().b;
@@ -283,12 +285,84 @@ TEST(VkSubmissions, TheClearWithTheDrawsOrApartRendersTheSame) {
                 else EXPECT_GT(bind, begin);
             }
     }
-    const char* threads = std::getenv("LP_NUM_THREADS");
     b.setClearScene(backend_vk::ClearScene::Auto);
     b.setSubmissions(0);
     core::Image im;
     ASSERT_TRUE(b.render(firstModelFrame(), im).ok());
-    EXPECT_EQ(b.lastClearScene(), threads && std::string(threads) == "0" ? backend_vk::ClearScene::WithDraws : backend_vk::ClearScene::Apart);
+    EXPECT_EQ(b.lastClearScene(), backend_vk::ClearScene::WithDraws);
+}
+
+// The index counts of the vkCmdDrawIndexed calls of each submission of a traced frame.
+std::vector<std::vector<std::uint64_t>> drawsPerSubmission(const core::Trace& trace) {
+    std::vector<std::vector<std::uint64_t>> out(1);
+    for (const core::TraceCall& c : trace.calls) {
+        if (c.phase != core::TracePhase::Frame) continue;
+        if (c.name == "vkCmdDrawIndexed") {
+            const std::size_t comma = c.text.find(", ");
+            EXPECT_NE(comma, std::string::npos) << c.text;
+            if (comma != std::string::npos) out.back().push_back(std::stoull(c.text.substr(comma + 2)));
+        } else if (c.name == "vkQueueSubmit") {
+            out.emplace_back();
+        }
+    }
+    if (out.back().empty()) out.pop_back();
+    return out;
+}
+
+// A cut frame's first submission holds a tenth of its indices (backend_vk::kFirstShare): it ends
+// with the draw that reaches the tenth (split there when it is a triangle list), and the other
+// submissions share the rest evenly. Every model, with the share as it is, with equal shares and
+// with a third first, renders the same.
+TEST(VkSubmissions, TheFirstSubmissionHoldsATenthOfTheIndices) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    backend_vk::VkBackend& b = *vk().b;
+    std::mt19937_64 rng(25122026);
+    for (const core::ModelInfo& info : core::builtinModels()) {
+        const core::Scene scene = info.build();
+        const double t = std::uniform_real_distribution<double>(0.0, scene.duration)(rng);
+        SCOPED_TRACE(info.name + " at t=" + std::to_string(t));
+        const core::Frame f = core::evaluate(scene, t, {}, kSize, kSize);
+        core::Image ref;
+        b.setSubmissions(1);
+        ASSERT_TRUE(b.render(f, ref).ok());
+        for (int n : {2, 4}) {
+            core::Trace trace;
+            core::Image im;
+            b.setSubmissions(n);
+            b.setTrace(&trace);
+            const core::Status drawn = b.draw(f);
+            b.setTrace(nullptr);
+            ASSERT_TRUE(drawn.ok()) << drawn.message();
+            ASSERT_TRUE(b.readback(im).ok());
+            EXPECT_TRUE(core::compare(ref, im, core::Tolerance{}).pass()) << n << " submissions";
+            const auto subs = drawsPerSubmission(trace);
+            ASSERT_EQ(subs.size(), std::size_t(n)) << "submissions traced";
+            std::uint64_t total = 0, first = 0;
+            for (std::size_t k = 0; k < subs.size(); ++k)
+                for (std::uint64_t c : subs[k]) {
+                    total += c;
+                    if (k == 0) first += c;
+                }
+            const auto target = std::uint64_t(double(total) * backend_vk::kFirstShare);
+            // It reaches the tenth, less than a triangle short when a list was split there...
+            EXPECT_GE(first + 2, target) << first << " of " << total << " indices first";
+            // ...and not with a draw to spare.
+            EXPECT_LT(first - subs[0].back(), target) << first << " of " << total << " indices first";
+            if (n == 2) {
+                EXPECT_LT(first, total / 4) << "the first submission is not the small one";
+            }
+        }
+        for (double share : {0.0, 1.0 / 3.0}) {
+            core::Image im;
+            b.setSubmissions(2);
+            b.setFirstShare(share);
+            ASSERT_TRUE(b.render(f, im).ok());
+            EXPECT_TRUE(core::compare(ref, im, core::Tolerance{}).pass()) << "first share " << share;
+        }
+        b.setFirstShare(backend_vk::kFirstShare);
+        if (HasFailure()) break;
+    }
+    b.setSubmissions(0);
 }
 
 }  // namespace
