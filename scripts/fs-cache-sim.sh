@@ -4,8 +4,8 @@
 # last level, from /sys), LP_NUM_THREADS=0 so that each frame's raster work runs in one thread, in
 # the same order every time: the counts are the same from run to run, unlike the perf samples.
 # Three configurations: osmesa-model (llvmpipe GL), vk+clear-apart (the render pass's clear
-# rasterised as a scene of its own, as backend_vk does with raster threads) and vk+clear-with-draws
-# (the clear in the draws' scene, as backend_vk does with LP_NUM_THREADS=0; backend_vk::ClearScene).
+# rasterised as a scene of its own, as backend_vk did with raster threads before kFirstShare) and
+# vk+clear-with-draws (the clear in the draws' scene, as backend_vk does; backend_vk::ClearScene).
 # At LP_NUM_THREADS=0 backend_vk does not cut frames: both Vulkan ones are one submission. Per
 # frame, for the fragment shading
 # (llvmpipe's lp_rast_shade_* with the JIT code they call) and the clears (lp_rast_clear_*):

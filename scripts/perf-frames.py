@@ -77,8 +77,8 @@ def why(results, a):
         return
     print()
     print("Per model, **what makes the difference** (CPU ms per frame). Against GL: VK minus GL in the fragment JIT group "
-          "(the same machine code on both, scripts/fs-asm-compare.sh; with raster threads VK's clear is a scene of its own, "
-          "so there that code reads the cleared tiles back from L3, scripts/fs-cache-sim.sh), in the rest of the shared raster work, in the clears "
+          "(the same machine code on both, scripts/fs-asm-compare.sh; VK's second submission is a scene of its own, "
+          "so there that code reads its tiles back from L3, scripts/fs-cache-sim.sh), in the rest of the shared raster work, in the clears "
           "and in what only each stack runs. Against zink: the room 0.8x of zink's frame leaves beside VK's raster work "
           "and clears, and VK's own costs, which must fit in it; Lockstep's share of those is its own group.")
     print()
