@@ -118,9 +118,8 @@ core::Status parseConfig(const std::string& fullName, Config& c) {
         c.label = "Lockstep Vulkan on lavapipe";
         return {};
     }
-    // Not among the defaults: what backend_vk's choice of where the clear is rasterised gains
-    // (backend_vk::ClearScene; `vk` chooses by LP_NUM_THREADS).
-    // The cut backend_vk made before kFirstShare: two equal halves, the clear a scene of its own.
+    // In the defaults: the cut backend_vk made before kFirstShare, two equal halves, the clear a
+    // scene of its own.
     if (name == "vk+halves") {
         c.vk = true;
         c.vkFirstShare = 0;
@@ -128,6 +127,8 @@ core::Status parseConfig(const std::string& fullName, Config& c) {
         c.label = "Lockstep Vulkan on lavapipe, cut in equal halves, the clear a scene of its own";
         return {};
     }
+    // Not among the defaults: the clear forced apart or into the draws' scene (backend_vk::ClearScene;
+    // `vk` has it with the draws; scripts/fs-cache-sim.sh runs both).
     if (name == "vk+clear-apart" || name == "vk+clear-with-draws") {
         const bool apart = name == "vk+clear-apart";
         c.vk = true;

@@ -62,8 +62,8 @@ public:
     core::DeviceInfo device() const override;
     // Records and submits one frame (render passes only: one submission, or two for a frame of
     // 3000 indices or more, the first with a tenth of them, see record() in vk_backend.cpp), waits
-    // for the fence. A point size or line
-    // width outside the device's range fails before anything is drawn, naming the draw.
+    // for the fence. A point size or line width outside the device's range fails before anything
+    // is drawn, naming the draw.
     // glPolygonMode with different front and back modes is recorded as two draws (front faces with
     // the back culled, then back faces with the front culled).
     core::Status draw(const core::Frame& frame) override;
