@@ -242,8 +242,11 @@ private:
     std::vector<Feature> list_;
 };
 
-// `submissions`: how many the Vulkan backend cut the frame into (VkBackend::lastSubmissionCount).
-void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out) {
+// `submissions`: how many the Vulkan backend cut the frame into (VkBackend::lastSubmissionCount);
+// `splitAt`: how many indices a frame needs to be cut (VkBackend::splitIndices).
+void frameFeatures(const core::Frame& f, std::size_t submissions, std::uint64_t splitAt, Features& out) {
+    const std::string cutRule = splitAt == UINT64_MAX ? std::string("with LP_NUM_THREADS=0 no frame is cut")
+                                                      : "a frame of " + std::to_string(splitAt) + " indices or more is cut in two, a tenth of them first";
     out.add("Clip space and depth", "GL's clip z in [-w, w], window z = z_nd * (far - near) / 2 + (near + far) / 2",
             "VK_EXT_depth_clip_control: VkPipelineViewportDepthClipControlCreateInfoEXT.negativeOneToOne = VK_TRUE in every pipeline, so "
             "Vulkan takes GL's clip z and GL's window-z formula; depth is D24_UNORM_S8_UINT on both sides",
@@ -272,11 +275,10 @@ void frameFeatures(const core::Frame& f, std::size_t submissions, Features& out)
     out.add("End of frame", "glFinish: llvmpipe rasterises the whole frame's binned triangles, then returns",
             submissions > 1 ? std::to_string(submissions) +
                                   " submissions, each its own render pass (the first clears, the others load), only the last with the fence, "
-                                  "then vkWaitForFences: lavapipe rasterises the first part while it bins the next (a frame of " +
-                                  std::to_string(backend_vk::kSplitIndices) + " indices or more is cut in two, the first part a tenth of them)"
-                            : "one submission with the fence, then vkWaitForFences (frames of " + std::to_string(backend_vk::kSplitIndices) +
-                                  " indices or more are cut in two, a tenth of them first, so lavapipe can rasterise that tenth while it "
-                                  "bins the rest, unless LP_NUM_THREADS=0)",
+                                  "then vkWaitForFences: lavapipe rasterises the first part while it bins the next (" + cutRule + ")"
+                            : "one submission with the fence, then vkWaitForFences (" + cutRule +
+                                  ", so that lavapipe can rasterise that tenth while it bins the rest; the size depends on whether "
+                                  "LP_NUM_THREADS leaves a core free for the binning)",
             "backend_vk/vk_backend.cpp (record, cut), docs/design-notes.md");
     if (!f.projection.empty() || !f.view.empty()) {
         std::string ops;
@@ -774,6 +776,7 @@ int run(const ExplainArgs& args) {
     core::Trace glTrace, vkTrace;
     core::ff::DeviceLimits limits;  // the Vulkan device's, which backend_vk plans with
     std::size_t submissions = 0;
+    std::uint64_t splitAt = backend_vk::kSplitIndices;
     {
         std::unique_ptr<backend_gl::GlBackend> b;
         core::Status s = backend_gl::createGlBackend(driver, b);
@@ -795,10 +798,11 @@ int run(const ExplainArgs& args) {
         r.vkDevice = d.driver + " | " + d.renderer;
         limits = b->limits();
         submissions = b->lastSubmissionCount();
+        splitAt = b->splitIndices();
     }
     r.glCalls = shortened(glTrace, r.glTotal);
     r.vkCalls = shortened(vkTrace, r.vkTotal);
-    frameFeatures(c.frame, submissions, r.features);
+    frameFeatures(c.frame, submissions, splitAt, r.features);
     for (const core::Draw& d : c.frame.draws) drawFeatures(c.frame, d, limits, r.features);
     r.agreement = measure(c, ex, args.glDriver, gl, vk);
 

@@ -13,6 +13,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <tuple>
 #include <unordered_map>
 
@@ -102,7 +103,7 @@ struct Recorded {
     bool splittable = false;        // filled triangles, each on its own: may be cut between two submissions (see cut())
 };
 
-// A frame is cut into this many submissions when it has at least kSplitIndices indices
+// A frame is cut into this many submissions when it has at least splitIndices() indices
 // (vk_backend.h; see record()); smaller frames go in one.
 constexpr std::size_t kSubmissions = 2;
 
@@ -162,7 +163,7 @@ struct VkBackend::Impl {
     std::size_t lastSubmissions = 0;  // of the last frame
     ClearScene clearScene = ClearScene::Auto;      // VkOptions::clearScene
     ClearScene lastClear = ClearScene::Auto;       // where the last frame's clear went
-    bool noRasterThreads = false;                  // LP_NUM_THREADS=0 when created
+    std::uint64_t splitAt = kSplitIndices;         // splitIndices(), from LP_NUM_THREADS when created
     int positionForm = 0;  // ff.vert specialisation constant FF_SPEC_POSITION_FORM (experiments only)
 
     // target, recreated on size change
@@ -218,8 +219,13 @@ Status VkBackend::Impl::init(const VkOptions& opt) {
     submissions = opt.submissions;
     firstShare = opt.firstShare;
     clearScene = opt.clearScene;
+    // llvmpipe's raster threads: LP_NUM_THREADS, or one per core when it is unset (lp_screen.c).
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const char* threads = std::getenv("LP_NUM_THREADS");
-    noRasterThreads = threads && std::string_view(threads) == "0";
+    char* end = nullptr;
+    const long n = threads && *threads ? std::strtol(threads, &end, 10) : -1;
+    const unsigned rasterThreads = n >= 0 && end && *end == '\0' ? unsigned(std::min(n, 1024L)) : cores;
+    splitAt = rasterThreads == 0 ? UINT64_MAX : rasterThreads < cores ? kSplitIndices : kSplitIndicesAllCores;
     // The set-0 and set-2 descriptors: a dynamic uniform buffer each (all of a draw's constants for
     // the vertex stage, the fragment stage's 32 bytes), written when the buffer is (re)created.
     VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2};
@@ -653,8 +659,8 @@ Status VkBackend::Impl::record(const core::Frame& frame, std::vector<Recorded>& 
     for (const Recorded& r : recs) total += indexCount(r);
     // With LP_NUM_THREADS=0 llvmpipe rasterises in lavapipe's queue thread as it ends each
     // submission: nothing overlaps, and a second submission only reads every tile it touches back
-    // from L3 once more. So then one.
-    const std::size_t wanted = submissions > 0 ? std::size_t(submissions) : !noRasterThreads && total >= kSplitIndices ? kSubmissions : 1;
+    // from L3 once more. So then one (splitAt is UINT64_MAX).
+    const std::size_t wanted = submissions > 0 ? std::size_t(submissions) : total >= splitAt ? kSubmissions : 1;
     const std::vector<std::size_t> ends = cut(recs, wanted, total, firstShare);
     VkClearValue clears[2];
     clears[0].color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
@@ -835,6 +841,7 @@ bool VkBackend::lastTiming(core::FrameTiming& out) const {
 
 void VkBackend::setSubmissions(int submissions) { impl_->submissions = submissions; }
 void VkBackend::setFirstShare(double share) { impl_->firstShare = share; }
+std::uint64_t VkBackend::splitIndices() const { return impl_->splitAt; }
 void VkBackend::setClearScene(ClearScene where) { impl_->clearScene = where; }
 ClearScene VkBackend::lastClearScene() const { return impl_->lastClear; }
 std::size_t VkBackend::lastSubmissionCount() const { return impl_->lastSubmissions; }

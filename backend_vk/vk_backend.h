@@ -25,10 +25,15 @@
 
 namespace lockstep::backend_vk {
 
-// With VkOptions::submissions 0, a frame of at least this many indices goes in two submissions
-// (lavapipe rasterises the first while it bins the second; record() in vk_backend.cpp), unless
-// LP_NUM_THREADS is 0 (no raster threads: one).
+// With VkOptions::submissions 0, a frame of at least VkBackend::splitIndices() indices goes in two
+// submissions (lavapipe rasterises the first while it bins the second; record() in vk_backend.cpp):
+// kSplitIndices when llvmpipe has fewer raster threads than there are cores, so that one is free
+// for lavapipe's queue thread to bin on; kSplitIndicesAllCores when its raster threads take every
+// core (LP_NUM_THREADS unset, llvmpipe's default of one per core, or at least the cores): there the
+// binning that overlaps the rasterising takes a core from it, and only frames whose binning is long
+// gain; never with LP_NUM_THREADS=0 (no raster threads, nothing overlaps).
 constexpr std::uint64_t kSplitIndices = 3000;
+constexpr std::uint64_t kSplitIndicesAllCores = 15000;
 
 // Of a frame cut into submissions, the first takes this share of its indices and the others share
 // the rest evenly (VkOptions::firstShare). lavapipe's raster threads can start only when the first
@@ -61,8 +66,8 @@ public:
     std::string_view name() const override { return "vk"; }
     core::DeviceInfo device() const override;
     // Records and submits one frame (render passes only: one submission, or two for a frame of
-    // 3000 indices or more, the first with a tenth of them, see record() in vk_backend.cpp), waits
-    // for the fence. A point size or line width outside the device's range fails before anything
+    // splitIndices() indices or more, the first with a tenth of them, see record() in
+    // vk_backend.cpp), waits for the fence. A point size or line width outside the device's range fails before anything
     // is drawn, naming the draw.
     // glPolygonMode with different front and back modes is recorded as two draws (front faces with
     // the back culled, then back faces with the front culled).
@@ -84,6 +89,10 @@ public:
     void setSubmissions(int submissions);
     // The share of a cut frame's indices in its first submission (VkOptions::firstShare).
     void setFirstShare(double share);
+    // How many indices a frame needs to be cut (VkOptions::submissions 0): kSplitIndices or
+    // kSplitIndicesAllCores by LP_NUM_THREADS and the cores when the backend was created, or
+    // UINT64_MAX with LP_NUM_THREADS=0.
+    std::uint64_t splitIndices() const;
     std::size_t lastSubmissionCount() const;
     // Where the next frames' clears are rasterised (VkOptions::clearScene), and where the last
     // draw() put its clear (Apart or WithDraws; Auto before the first frame).

@@ -2,10 +2,12 @@
 // clearing, the others loading, triangle lists split between two triangles) renders the same
 // colour and depth, bit for bit, as the same frame in one submission: every built-in model at random
 // times and control values, and generated frames of every feature the fuzzer knows.
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -111,8 +113,9 @@ TEST(VkSubmissions, EveryModelAtRandomTimesAndControls) {
             for (const core::Control& c : scene.controls) values[c.name] = std::uniform_real_distribution<double>(c.min, c.max)(rng);
             SCOPED_TRACE(info.name + " at t=" + std::to_string(t));
             const core::Frame f = core::evaluate(scene, t, values, kSize, kSize);
-            // The models are large enough to be cut in two by default.
-            EXPECT_EQ(expectSame(f), 2u);
+            // Cut in two or not by their size (TheCutDependsOnTheFrameAndTheRasterThreads).
+            const std::size_t automatic = expectSame(f);
+            EXPECT_TRUE(automatic == 1 || automatic == 2) << automatic;
             if (HasFailure()) return;
         }
     }
@@ -307,6 +310,44 @@ std::vector<std::vector<std::uint64_t>> drawsPerSubmission(const core::Trace& tr
     }
     if (out.back().empty()) out.pop_back();
     return out;
+}
+
+// The automatic cut: two submissions for a frame of at least splitIndices() indices, one below;
+// the threshold from LP_NUM_THREADS and the cores (kSplitIndices with a core free for the binning,
+// kSplitIndicesAllCores without, never with no raster threads). Every model, as drawn.
+TEST(VkSubmissions, TheCutDependsOnTheFrameAndTheRasterThreads) {
+    ASSERT_TRUE(vk().status.ok()) << vk().status.message();
+    backend_vk::VkBackend& b = *vk().b;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    const unsigned raster = threads && *threads ? unsigned(std::stoul(threads)) : cores;
+    EXPECT_EQ(b.splitIndices(), raster == 0 ? UINT64_MAX : raster < cores ? backend_vk::kSplitIndices : backend_vk::kSplitIndicesAllCores)
+        << raster << " raster threads, " << cores << " cores";
+    b.setSubmissions(0);
+    std::size_t cut = 0, whole = 0;
+    for (const core::ModelInfo& info : core::builtinModels()) {
+        const core::Scene scene = info.build();
+        const core::Frame f = core::evaluate(scene, 0.3 * scene.duration, {}, kSize, kSize);
+        core::Trace trace;
+        b.setTrace(&trace);
+        const core::Status drawn = b.draw(f);
+        b.setTrace(nullptr);
+        ASSERT_TRUE(drawn.ok()) << drawn.message();
+        const auto subs = drawsPerSubmission(trace);
+        std::uint64_t total = 0;
+        for (const auto& sub : subs)
+            for (std::uint64_t c : sub) total += c;
+        EXPECT_EQ(subs.size(), total >= b.splitIndices() ? 2u : 1u) << info.name << ": " << total << " indices";
+        EXPECT_EQ(b.lastSubmissionCount(), subs.size()) << info.name;
+        (subs.size() > 1 ? cut : whole)++;
+    }
+    // The 25 models span both thresholds: 3422 to 25152 indices at 0.3 of their loops.
+    if (b.splitIndices() != UINT64_MAX) {
+        EXPECT_GT(cut, 0u);
+    }
+    if (b.splitIndices() != backend_vk::kSplitIndices) {
+        EXPECT_GT(whole, 0u);
+    }
 }
 
 // A cut frame's first submission holds a tenth of its indices (backend_vk::kFirstShare): it ends
